@@ -1,0 +1,678 @@
+"""The timeline-based planning domain: state variables ⟨V, T, D, γ⟩, rules, problems.
+
+This is the contract between the compiler (which produces it) and the planner (which consumes it).
+Every value here is frozen and hashable; constructors validate what a later stage would otherwise
+trip over, so an invalid domain fails where it is built, with the element named.
+
+Time is in integer time units (`Domain.time_unit_seconds` seconds each, 1 s by default), because
+PLATINUm's DDL has integer bounds only. `None` as an upper bound means unbounded (DDL `+INF`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+from planner.domain.errors import DomainError
+
+#: Identifiers as PLATINUm's lexer accepts them, so every IR name can be written as DDL.
+IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_\-@]*\Z")
+#: Parameter variables, as in DDL (`?goal`).
+VARIABLE = re.compile(r"\?[A-Za-z_][A-Za-z0-9_\-@]*\Z")
+
+
+def _check_identifier(kind: str, name: str) -> None:
+    if not IDENTIFIER.match(name):
+        raise DomainError(
+            f"{kind} name {name!r} is not an identifier: use letters, digits, '_', '-' or '@', "
+            "starting with a letter or '_'"
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class Bounds:
+    """A closed interval [lower, upper] of time units; `upper=None` is +∞."""
+
+    lower: int
+    upper: int | None
+
+    def __post_init__(self) -> None:
+        if self.lower < 0:
+            raise DomainError(f"bounds [{self.lower}, {self.upper}]: the lower bound must be ≥ 0")
+        if self.upper is not None and self.upper < self.lower:
+            raise DomainError(
+                f"bounds [{self.lower}, {self.upper}]: the upper bound is below the lower bound"
+            )
+
+    @classmethod
+    def exactly(cls, value: int) -> Bounds:
+        """Return the degenerate interval [value, value]."""
+        return cls(value, value)
+
+    @classmethod
+    def at_least(cls, value: int) -> Bounds:
+        """Return [value, +∞]."""
+        return cls(value, None)
+
+    @property
+    def bounded(self) -> bool:
+        """Return whether the upper bound is finite."""
+        return self.upper is not None
+
+    def contains(self, value: float) -> bool:
+        """Return whether `value` lies in the interval."""
+        return self.lower <= value and (self.upper is None or value <= self.upper)
+
+    def clamp_upper(self, horizon: int) -> Bounds:
+        """Return the interval with its upper bound clamped to `horizon` (as PLATINUm does)."""
+        upper = horizon if self.upper is None else min(self.upper, horizon)
+        return Bounds(min(self.lower, upper), upper)
+
+    def __str__(self) -> str:
+        return f"[{self.lower}, {'+INF' if self.upper is None else self.upper}]"
+
+
+#: Bounds used for relation distances that constrain only the order, `[0, +INF]`.
+ANY_DISTANCE = Bounds(0, None)
+
+
+class Controllability(StrEnum):
+    """γ(v): who decides when a value's token ends (paper §4.1)."""
+
+    CONTROLLABLE = "c"  # the planner/executive decides start and end
+    PARTIALLY_CONTROLLABLE = "pc"  # the start is dispatched, the end is observed (robot tasks)
+    UNCONTROLLABLE = "u"  # start and end are the agent's (the worker); both are observed
+
+    @property
+    def contingent(self) -> bool:
+        """Return whether the duration is chosen by nature, not by the planner."""
+        return self is not Controllability.CONTROLLABLE
+
+
+class TimelineRole(StrEnum):
+    """How the planner treats a state variable's timeline (PLATINUm's timeline tag)."""
+
+    FUNCTIONAL = "functional"  # decomposed by rules, never scheduled; tokens may overlap
+    PRIMITIVE = "primitive"  # unary: tokens never overlap, gaps are filled by legal transitions
+    EXTERNAL = "external"  # driven by the environment; the plan only observes it
+
+
+@dataclass(frozen=True, slots=True)
+class Successor:
+    """One entry of a value's transition set T(v), with the arguments it passes on."""
+
+    value: str
+    arguments: tuple[str, ...] = ()
+
+
+class ParameterOperator(StrEnum):
+    """Comparison operators of DDL parameter constraints."""
+
+    EQ = "="
+    NE = "!="
+    LT = "<"
+    GT = ">"
+    LE = "<="
+    GE = ">="
+
+
+@dataclass(frozen=True, slots=True)
+class ParameterConstraint:
+    """A constraint over parameter variables (`?pose = ?goal`, `?x != h1`, `2*?x <= ?y + 3`).
+
+    The two sides are kept as normalized DDL expressions: the planner does not solve parameter
+    CSPs (it reports them as unsupported), but the reader and writer must not lose them.
+    """
+
+    left: str
+    operator: ParameterOperator
+    right: str
+
+
+@dataclass(frozen=True, slots=True)
+class EnumerationParameterType:
+    """`PAR_TYPE EnumerationParameterType name = {a, b, …}`."""
+
+    name: str
+    values: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        _check_identifier("parameter type", self.name)
+
+
+@dataclass(frozen=True, slots=True)
+class NumericParameterType:
+    """`PAR_TYPE NumericParameterType name = [lower, upper]`; `None` is ∓∞."""
+
+    name: str
+    lower: int | None
+    upper: int | None
+
+    def __post_init__(self) -> None:
+        _check_identifier("parameter type", self.name)
+
+
+ParameterType = EnumerationParameterType | NumericParameterType
+
+
+@dataclass(frozen=True, slots=True)
+class Value:
+    """v ∈ V with its duration bounds D(v), controllability γ(v) and successors T(v).
+
+    `nominal` is the expected duration used for nominal cycle time (δ in Eq. 4); when absent, the
+    midpoint of bounded durations, or the lower bound of unbounded ones, stands in for it.
+    Names never start with `_`: that prefix is how DDL marks contingent durations, and the DDL
+    reader and writer add or strip it.
+    """
+
+    name: str
+    duration: Bounds
+    controllability: Controllability = Controllability.CONTROLLABLE
+    successors: tuple[Successor, ...] = ()
+    nominal: int | None = None
+    parameter_types: tuple[str, ...] = ()
+    parameter_variables: tuple[str, ...] = ()
+    transition_constraints: tuple[ParameterConstraint, ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_identifier("value", self.name)
+        if self.name.startswith("_"):
+            raise DomainError(
+                f"value {self.name!r}: names must not start with '_' (DDL's contingency marker); "
+                "set controllability instead"
+            )
+        if self.nominal is not None and not self.duration.contains(self.nominal):
+            raise DomainError(
+                f"value {self.name!r}: nominal duration {self.nominal} lies outside {self.duration}"
+            )
+        if self.parameter_variables and len(self.parameter_variables) != len(self.parameter_types):
+            raise DomainError(
+                f"value {self.name!r}: {len(self.parameter_variables)} parameter variables for "
+                f"{len(self.parameter_types)} parameter types"
+            )
+
+    @property
+    def expected_duration(self) -> int:
+        """Return the nominal duration, or the best stand-in for it (see the class docstring)."""
+        if self.nominal is not None:
+            return self.nominal
+        if self.duration.upper is None:
+            return self.duration.lower
+        return round((self.duration.lower + self.duration.upper) / 2)
+
+    @property
+    def successor_names(self) -> tuple[str, ...]:
+        """Return the names in T(v), in declaration order."""
+        return tuple(s.value for s in self.successors)
+
+
+@dataclass(frozen=True, slots=True)
+class StateVariable:
+    """A component with one timeline: SV = ⟨V, T, D, γ⟩ plus its role.
+
+    `type_name` is the DDL component type (COMP_TYPE) it is written as; components that share a
+    type must have identical values.
+    """
+
+    component: str
+    timeline: str
+    role: TimelineRole
+    values: tuple[Value, ...]
+    type_name: str
+
+    def __post_init__(self) -> None:
+        for kind, name in (
+            ("component", self.component),
+            ("timeline", self.timeline),
+            ("component type", self.type_name),
+        ):
+            _check_identifier(kind, name)
+        if not self.values:
+            raise DomainError(f"state variable {self.component}: it has no values")
+        names = [v.name for v in self.values]
+        duplicates = sorted({n for n in names if names.count(n) > 1})
+        if duplicates:
+            raise DomainError(f"state variable {self.component}: duplicate values {duplicates}")
+        known = set(names)
+        for value in self.values:
+            unknown = [s for s in value.successor_names if s not in known]
+            if unknown:
+                raise DomainError(
+                    f"state variable {self.component}: value {value.name!r} lists successors "
+                    f"{unknown} that are not values of this state variable"
+                )
+
+    def value(self, name: str) -> Value:
+        """Return the value called `name`; raise DomainError naming the state variable if absent."""
+        for value in self.values:
+            if value.name == name:
+                return value
+        raise DomainError(f"state variable {self.component} has no value {name!r}")
+
+    def has_value(self, name: str) -> bool:
+        """Return whether `name` is one of the values."""
+        return any(v.name == name for v in self.values)
+
+
+class RelationKind(StrEnum):
+    """Temporal relations of DDL, with the number of distance ranges each takes.
+
+    The first eleven are the ones PLATINUm compiles (and our planner supports); the rest parse but
+    PLATINUm rejects them ("Unknown temporal relation"), and so does our planner, as UNSUPPORTED.
+    """
+
+    MEETS = "MEETS"
+    MET_BY = "MET-BY"
+    BEFORE = "BEFORE"
+    AFTER = "AFTER"
+    EQUALS = "EQUALS"
+    CONTAINS = "CONTAINS"
+    DURING = "DURING"
+    STARTS_DURING = "STARTS-DURING"
+    ENDS_DURING = "ENDS-DURING"
+    START_START = "START-START"
+    END_END = "END-END"
+    STARTS = "STARTS"
+    STARTED_BY = "STARTED-BY"
+    FINISHES = "FINISHES"
+    FINISHED_BY = "FINISHED-BY"
+    STARTS_AT = "STARTS-AT"
+    ENDS_AT = "ENDS-AT"
+    AT_START = "AT-START"
+    AT_END = "AT-END"
+    OVERLAPS = "OVERLAPS"
+    OVERLAPPED_BY = "OVERLAPPED-BY"
+    BEFORE_START = "BEFORE-START"
+    AFTER_END = "AFTER-END"
+    START_END = "START-END"
+    END_START = "END-START"
+    CONTAINS_START = "CONTAINS-START"
+    CONTAINS_END = "CONTAINS-END"
+
+    @property
+    def arity(self) -> int:
+        """Return how many distance ranges the relation takes (0, 1 or 2)."""
+        return _RELATION_ARITY[self]
+
+    @property
+    def planner_supported(self) -> bool:
+        """Return whether PLATINUm (and so our planner) gives this relation a meaning."""
+        return self in _SUPPORTED_RELATIONS
+
+
+_RELATION_ARITY: dict[RelationKind, int] = {
+    **{
+        k: 0
+        for k in (
+            RelationKind.MEETS,
+            RelationKind.MET_BY,
+            RelationKind.EQUALS,
+            RelationKind.STARTS,
+            RelationKind.STARTED_BY,
+            RelationKind.FINISHES,
+            RelationKind.FINISHED_BY,
+            RelationKind.STARTS_AT,
+            RelationKind.ENDS_AT,
+            RelationKind.AT_START,
+            RelationKind.AT_END,
+        )
+    },
+    **{
+        k: 1
+        for k in (
+            RelationKind.BEFORE,
+            RelationKind.AFTER,
+            RelationKind.OVERLAPS,
+            RelationKind.OVERLAPPED_BY,
+            RelationKind.BEFORE_START,
+            RelationKind.AFTER_END,
+            RelationKind.START_START,
+            RelationKind.START_END,
+            RelationKind.END_START,
+            RelationKind.END_END,
+        )
+    },
+    **{
+        k: 2
+        for k in (
+            RelationKind.DURING,
+            RelationKind.CONTAINS,
+            RelationKind.CONTAINS_START,
+            RelationKind.CONTAINS_END,
+            RelationKind.STARTS_DURING,
+            RelationKind.ENDS_DURING,
+        )
+    },
+}
+_SUPPORTED_RELATIONS = frozenset(
+    {
+        RelationKind.MEETS,
+        RelationKind.MET_BY,
+        RelationKind.BEFORE,
+        RelationKind.AFTER,
+        RelationKind.EQUALS,
+        RelationKind.CONTAINS,
+        RelationKind.DURING,
+        RelationKind.STARTS_DURING,
+        RelationKind.ENDS_DURING,
+        RelationKind.START_START,
+        RelationKind.END_END,
+    }
+)
+
+
+@dataclass(frozen=True, slots=True)
+class TemporalRelation:
+    """`source KIND bounds… target`: `source=None` is the rule's trigger token."""
+
+    kind: RelationKind
+    source: str | None
+    target: str
+    bounds: tuple[Bounds, ...] = ()
+
+    def __post_init__(self) -> None:
+        if len(self.bounds) != self.kind.arity:
+            raise DomainError(
+                f"relation {self.kind.value} between {self.source or 'the trigger'} and "
+                f"{self.target}: it takes {self.kind.arity} distance ranges, got {len(self.bounds)}"
+            )
+
+
+class TokenMarker(StrEnum):
+    """Markers on token variables (`<!>`, `<?>`, `<fact>`, `<goal>`)."""
+
+    FORCE_EXPANSION = "!"  # always a new token, never unified with an existing one
+    FORCE_UNIFICATION = "?"  # must unify with a token already in the plan
+    FACT = "fact"
+    GOAL = "goal"
+
+
+@dataclass(frozen=True, slots=True)
+class TokenSpec:
+    """A token a rule requires: `id <markers> Component.timeline.value(arguments)`."""
+
+    id: str
+    component: str
+    timeline: str
+    value: str
+    arguments: tuple[str, ...] = ()
+    markers: tuple[TokenMarker, ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_identifier("token", self.id)
+
+
+@dataclass(frozen=True, slots=True)
+class SynchronizationRule:
+    """When a token of `value` on `component` appears, these tokens and relations must hold.
+
+    Several rules with the same trigger are alternatives: a plan satisfies exactly one of them.
+    """
+
+    component: str
+    timeline: str
+    value: str
+    tokens: tuple[TokenSpec, ...]
+    relations: tuple[TemporalRelation, ...]
+    trigger_arguments: tuple[str, ...] = ()
+    trigger_markers: tuple[TokenMarker, ...] = ()
+    parameter_constraints: tuple[ParameterConstraint, ...] = ()
+
+    def __post_init__(self) -> None:
+        ids = [t.id for t in self.tokens]
+        duplicates = sorted({i for i in ids if ids.count(i) > 1})
+        if duplicates:
+            raise DomainError(
+                f"rule on {self.component}.{self.value}: token ids {duplicates} are declared twice"
+            )
+        known = set(ids)
+        for relation in self.relations:
+            for end in (relation.source, relation.target):
+                if end is not None and end not in known:
+                    raise DomainError(
+                        f"rule on {self.component}.{self.value}: relation {relation.kind.value} "
+                        f"names token {end!r}, which the rule does not declare"
+                    )
+
+    def token(self, token_id: str) -> TokenSpec:
+        """Return the token declared as `token_id`."""
+        for token in self.tokens:
+            if token.id == token_id:
+                return token
+        raise DomainError(f"rule on {self.component}.{self.value} has no token {token_id!r}")
+
+
+class AgentKind(StrEnum):
+    """Who acts on a timeline."""
+
+    HUMAN = "human"
+    ROBOT = "robot"
+
+
+@dataclass(frozen=True, slots=True)
+class ValueRef:
+    """A value of a component, used by annotations."""
+
+    component: str
+    value: str
+
+
+@dataclass(frozen=True, slots=True)
+class AgentTimeline:
+    """Marks the state variable on which an agent's functions are scheduled."""
+
+    component: str
+    kind: AgentKind
+    agent: str  # the agent's IRI (or a name, for domains read from DDL)
+
+
+@dataclass(frozen=True, slots=True)
+class RiskEntry:
+    """Collision risk when `human` and `robot` tokens overlap in time (a weight ≥ 0)."""
+
+    human: ValueRef
+    robot: ValueRef
+    risk: float
+
+    def __post_init__(self) -> None:
+        if not self.risk >= 0:
+            raise DomainError(f"risk of {self.human.value} with {self.robot.value} must be ≥ 0")
+
+
+@dataclass(frozen=True, slots=True)
+class WorkerAnnotation:
+    """What the interface needs to know about the worker a domain was compiled for."""
+
+    iri: str
+    name: str
+    expertise: str  # novice | intermediate | expert
+    uncertainty_index: float  # ω of Eq. (4)
+    handedness: str = "right"  # right | left
+    instruction_detail: str = "plain"  # plain | extended
+    language: str = "en"
+
+
+@dataclass(frozen=True, slots=True)
+class Annotation:
+    """A free-form key/text pair (e.g. `instruction:<value>` → function IRI)."""
+
+    key: str
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
+class Annotations:
+    """Information for the planner's objectives and for the interface; no planning semantics."""
+
+    agents: tuple[AgentTimeline, ...] = ()
+    risks: tuple[RiskEntry, ...] = ()
+    worker: WorkerAnnotation | None = None
+    notes: tuple[Annotation, ...] = ()
+
+    def agent_timeline(self, kind: AgentKind) -> tuple[AgentTimeline, ...]:
+        """Return the timelines of agents of `kind`."""
+        return tuple(a for a in self.agents if a.kind is kind)
+
+
+@dataclass(frozen=True, slots=True)
+class Domain:
+    """A timeline-based planning domain: state variables, rules, parameter types, annotations."""
+
+    name: str
+    horizon: int
+    state_variables: tuple[StateVariable, ...]
+    rules: tuple[SynchronizationRule, ...] = ()
+    parameter_types: tuple[ParameterType, ...] = ()
+    annotations: Annotations = field(default_factory=Annotations)
+    origin: int = 0
+    time_unit_seconds: float = 1.0
+
+    def __post_init__(self) -> None:
+        _check_identifier("domain", self.name)
+        if self.horizon <= self.origin:
+            raise DomainError(
+                f"domain {self.name}: horizon {self.horizon} must exceed origin {self.origin}"
+            )
+        components = [sv.component for sv in self.state_variables]
+        duplicates = sorted({c for c in components if components.count(c) > 1})
+        if duplicates:
+            raise DomainError(f"domain {self.name}: components {duplicates} are declared twice")
+        by_type: dict[str, StateVariable] = {}
+        for sv in self.state_variables:
+            other = by_type.setdefault(sv.type_name, sv)
+            if other.values != sv.values:
+                raise DomainError(
+                    f"domain {self.name}: components {other.component} and {sv.component} share "
+                    f"type {sv.type_name} but have different values"
+                )
+        index = {sv.component: sv for sv in self.state_variables}
+        for rule in self.rules:
+            self._check_reference(
+                index, rule.component, rule.timeline, rule.value, "trigger of a rule"
+            )
+            for token in rule.tokens:
+                self._check_reference(
+                    index,
+                    token.component,
+                    token.timeline,
+                    token.value,
+                    f"token {token.id} of the rule on {rule.component}.{rule.value}",
+                )
+
+    def _check_reference(
+        self, index: dict[str, StateVariable], component: str, timeline: str, value: str, what: str
+    ) -> None:
+        sv = index.get(component)
+        if sv is None:
+            raise DomainError(f"domain {self.name}: {what} names unknown component {component!r}")
+        if sv.timeline != timeline:
+            raise DomainError(
+                f"domain {self.name}: {what} names timeline {component}.{timeline}, but the "
+                f"component's timeline is {sv.timeline!r}"
+            )
+        if not sv.has_value(value):
+            raise DomainError(
+                f"domain {self.name}: {what} names value {value!r}, not a value of {component}"
+            )
+
+    def state_variable(self, component: str) -> StateVariable:
+        """Return the state variable of `component`."""
+        for sv in self.state_variables:
+            if sv.component == component:
+                return sv
+        raise DomainError(f"domain {self.name} has no component {component!r}")
+
+    def rules_for(self, component: str, value: str) -> tuple[SynchronizationRule, ...]:
+        """Return the alternative rules triggered by `value` on `component`, in order."""
+        return tuple(r for r in self.rules if r.component == component and r.value == value)
+
+    def rule_ids(self) -> Iterator[tuple[str, SynchronizationRule]]:
+        """Yield each rule with its stable id `Component.value#k` (k-th alternative, from 0)."""
+        seen: dict[tuple[str, str], int] = {}
+        for rule in self.rules:
+            key = (rule.component, rule.value)
+            k = seen.get(key, 0)
+            seen[key] = k + 1
+            yield f"{rule.component}.{rule.value}#{k}", rule
+
+
+class ProblemTokenKind(StrEnum):
+    """A problem token is either a fact (holds) or a goal (must be achieved)."""
+
+    FACT = "fact"
+    GOAL = "goal"
+
+
+@dataclass(frozen=True, slots=True)
+class ProblemToken:
+    """`id <fact|goal> Component.timeline.value(arguments) AT start end duration`."""
+
+    id: str
+    kind: ProblemTokenKind
+    component: str
+    timeline: str
+    value: str
+    start: Bounds = ANY_DISTANCE
+    end: Bounds = ANY_DISTANCE
+    duration: Bounds = Bounds(1, None)
+    arguments: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        _check_identifier("problem token", self.id)
+
+
+@dataclass(frozen=True, slots=True)
+class Problem:
+    """Initial facts, goals with their time windows, and relations between goals."""
+
+    name: str
+    domain: str
+    tokens: tuple[ProblemToken, ...]
+    relations: tuple[TemporalRelation, ...] = ()
+    parameter_constraints: tuple[ParameterConstraint, ...] = ()
+    horizon: int | None = None  # overrides the domain's when given
+
+    def __post_init__(self) -> None:
+        _check_identifier("problem", self.name)
+        ids = [t.id for t in self.tokens]
+        duplicates = sorted({i for i in ids if ids.count(i) > 1})
+        if duplicates:
+            raise DomainError(f"problem {self.name}: token ids {duplicates} are declared twice")
+        known = set(ids)
+        for relation in self.relations:
+            for end in (relation.source, relation.target):
+                if end is None or end not in known:
+                    raise DomainError(
+                        f"problem {self.name}: relation {relation.kind.value} names "
+                        f"{end!r}, which is not a token of the problem"
+                    )
+
+    @property
+    def facts(self) -> tuple[ProblemToken, ...]:
+        """Return the fact tokens."""
+        return tuple(t for t in self.tokens if t.kind is ProblemTokenKind.FACT)
+
+    @property
+    def goals(self) -> tuple[ProblemToken, ...]:
+        """Return the goal tokens."""
+        return tuple(t for t in self.tokens if t.kind is ProblemTokenKind.GOAL)
+
+    def check_against(self, domain: Domain) -> None:
+        """Raise DomainError if a token names something the domain does not declare."""
+        for token in self.tokens:
+            sv = domain.state_variable(token.component)
+            if sv.timeline != token.timeline or not sv.has_value(token.value):
+                raise DomainError(
+                    f"problem {self.name}: {token.kind.value} {token.id} names "
+                    f"{token.component}.{token.timeline}.{token.value}, which domain "
+                    f"{domain.name} does not declare"
+                )
+
+
+def iter_values(domain: Domain) -> Iterable[tuple[StateVariable, Value]]:
+    """Yield every (state variable, value) pair of the domain."""
+    for sv in domain.state_variables:
+        for value in sv.values:
+            yield sv, value

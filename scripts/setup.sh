@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Set up soho-cell on a fresh machine: a virtual environment with the package and its tools.
+#   scripts/setup.sh          runtime only
+#   scripts/setup.sh --test   also the test tools (pytest, hypothesis, ruff, mypy, Playwright)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PYTHON="${PYTHON:-python3.11}"
+command -v "$PYTHON" >/dev/null 2>&1 || PYTHON=python3
+if [ ! -x .venv/bin/python ]; then
+  "$PYTHON" -m venv .venv
+fi
+.venv/bin/python -m pip install --quiet --disable-pip-version-check --upgrade pip >/dev/null 2>&1 || true
+if [ "${1:-}" = "--test" ]; then
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+else
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -e .
+fi
+if ! command -v java >/dev/null 2>&1; then
+  echo "note: no Java found; the OWL reasoner (HermiT) needs Java 17 or newer (apt-get install openjdk-17-jre-headless)." >&2
+fi
