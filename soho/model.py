@@ -286,7 +286,7 @@ class WorkerProfile:
 
     iri: Iri
     name: str
-    expertise: Expertise
+    expertise: Expertise | None  # None when the ontology gives none (a validation violation)
     preferences: Preferences
     performance: tuple[PerformanceRecord, ...]
     statistics: tuple[FunctionStatistics, ...]

@@ -1,0 +1,344 @@
+"""Recognise an ontology file's syntax from its content and parse it into an rdflib graph.
+
+Supported: RDF/XML (what Protégé saves by default), OWL/XML, Turtle, N-Triples and JSON-LD. The
+format is detected from the bytes, never from the file name, because users rename files freely.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import re
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+from xml.etree import ElementTree
+
+import rdflib
+from rdflib.plugins.parsers.notation3 import BadSyntax
+
+from soho.errors import InputError
+
+#: Files larger than this are refused before parsing: a cell ontology is kilobytes to a few MB.
+MAX_FILE_BYTES = 200 * 1024 * 1024
+#: A literal longer than this is almost certainly a mistake (a pasted file, a runaway script).
+MAX_LITERAL_CHARS = 1_000_000
+
+_RDF_NS = "http://www.w3.org/1999/02/22-rdf-syntax-ns#"
+_OWL_NS = "http://www.w3.org/2002/07/owl#"
+_SUPPORTED = "RDF/XML, OWL/XML, Turtle, N-Triples or JSON-LD"
+
+
+class OntologyFormat(StrEnum):
+    """Ontology syntaxes we read."""
+
+    RDF_XML = "RDF/XML"
+    OWL_XML = "OWL/XML"
+    TURTLE = "Turtle"
+    N_TRIPLES = "N-Triples"
+    JSON_LD = "JSON-LD"
+
+
+_RDFLIB_NAME = {
+    OntologyFormat.RDF_XML: "xml",
+    OntologyFormat.TURTLE: "turtle",
+    OntologyFormat.N_TRIPLES: "nt",
+    OntologyFormat.JSON_LD: "json-ld",
+}
+
+_MAGIC = {
+    b"\x89PNG": "a PNG image",
+    b"\xff\xd8\xff": "a JPEG image",
+    b"GIF8": "a GIF image",
+    b"%PDF": "a PDF document",
+    b"PK\x03\x04": "a ZIP archive (an .xlsx, .docx or zipped export?)",
+    b"\x1f\x8b": "a gzip archive",
+    b"SQLite format 3": "an SQLite database",
+    b"\x7fELF": "an executable",
+}
+
+_NT_LINE = re.compile(r"^\s*(?:<[^>\s]*>|_:\S+)\s+<[^>\s]*>\s+.+\.\s*$")
+_TURTLE_START = re.compile(r"^\s*(?:@prefix|@base|PREFIX\b|BASE\b|<|[A-Za-z][\w.-]*:|_:|\[)", re.I)
+
+
+@dataclass(frozen=True, slots=True)
+class ParsedFile:
+    """A parsed ontology file."""
+
+    path: Path
+    format: OntologyFormat
+    graph: rdflib.Graph
+    text: str  # decoded content, for line lookups
+
+
+def read_ontology_file(path: Path) -> ParsedFile:
+    """Read, detect and parse one file; raise InputError naming the file, line and the fix."""
+    data = _read_bytes(path)
+    text = _decode(data, path)
+    detected = detect_format(text, path)
+    graph = _parse(text, data, detected, path)
+    _check_literals(graph, path, text)
+    return ParsedFile(path=path, format=detected, graph=graph, text=text)
+
+
+def _read_bytes(path: Path) -> bytes:
+    if path.is_dir():
+        raise InputError(
+            "this is a folder, not an ontology file",
+            path=path,
+            hint="pass the .owl/.ttl files inside it (e.g. soho validate folder/*.owl)",
+        )
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError(
+                f"the file is {size / 2**20:.0f} MB; files over {MAX_FILE_BYTES // 2**20} MB "
+                "are refused",
+                path=path,
+                hint="split the ontology or check you picked the right file",
+            )
+        return path.read_bytes()
+    except FileNotFoundError as error:
+        raise InputError("no such file", path=path, hint="check the path") from error
+    except PermissionError as error:
+        raise InputError(
+            "permission denied", path=path, hint="check the file's permissions"
+        ) from error
+    except OSError as error:
+        raise InputError(f"cannot read the file: {error.strerror}", path=path) from error
+
+
+def _decode(data: bytes, path: Path) -> str:
+    for magic, what in _MAGIC.items():
+        if data.startswith(magic):
+            raise InputError(
+                f"this is {what}, not an ontology",
+                path=path,
+                hint=f"pass an ontology in {_SUPPORTED} (Protégé: File > Save as…)",
+            )
+    if not data.strip():
+        raise InputError(
+            "the file is empty",
+            path=path,
+            hint="save the ontology again from Protégé; an empty file usually means an "
+            "interrupted save",
+        )
+    if b"\x00" in data[:4096]:
+        raise InputError(
+            "this is a binary file, not an ontology",
+            path=path,
+            hint=f"pass an ontology in {_SUPPORTED}",
+        )
+    declared = _declared_xml_encoding(data)
+    encoding = declared or "utf-8-sig"
+    try:
+        return data.decode(encoding)
+    except (UnicodeDecodeError, LookupError) as error:
+        offset = getattr(error, "start", 0)
+        line = data[:offset].count(b"\n") + 1
+        raise InputError(
+            f"the file is not valid {encoding.upper().removesuffix('-SIG')} text "
+            f"(byte 0x{data[offset]:02x})"
+            if isinstance(error, UnicodeDecodeError)
+            else f"unknown text encoding {encoding!r}",
+            path=path,
+            line=line,
+            hint="save it as UTF-8 (Protégé always does), or declare its encoding in the "
+            "XML prolog",
+        ) from error
+
+
+def _declared_xml_encoding(data: bytes) -> str | None:
+    match = re.match(
+        rb'\s*<\?xml[^>]*encoding=["\']([A-Za-z0-9._-]+)["\']', data.lstrip(b"\xef\xbb\xbf")
+    )
+    if match is None:
+        return None
+    name = match.group(1).decode("ascii").lower()
+    return "utf-8-sig" if name in ("utf-8", "utf8") else name
+
+
+def detect_format(text: str, path: Path) -> OntologyFormat:
+    """Return the syntax of `text`; raise InputError listing the supported ones if unknown."""
+    stripped = text.lstrip("\ufeff \t\r\n")
+    if stripped.startswith("<") and not _looks_like_turtle_iri_start(stripped):
+        return _xml_flavour(stripped, path)
+    if stripped.startswith(("{", "[")) and not stripped.startswith("[]"):
+        return OntologyFormat.JSON_LD
+    lines = [ln for ln in stripped.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if lines and all(_NT_LINE.match(ln) for ln in lines[:200]):
+        return OntologyFormat.N_TRIPLES
+    if lines and _TURTLE_START.match(lines[0]):
+        return OntologyFormat.TURTLE
+    first = lines[0][:60] if lines else ""
+    raise InputError(
+        f"unknown format: the content (starting {first!r}) is not {_SUPPORTED}",
+        path=path,
+        line=1,
+        hint="export the ontology from Protégé (File > Save as… > RDF/XML Syntax)",
+    )
+
+
+def _looks_like_turtle_iri_start(text: str) -> bool:
+    # "<http://x> <http://y> …" is Turtle/N-Triples, "<rdf:RDF …" or "<?xml" is XML.
+    return re.match(r"<[^\s<>]*>\s", text) is not None
+
+
+def _xml_flavour(text: str, path: Path) -> OntologyFormat:
+    root = _xml_root_tag(text)
+    if root is None:
+        # Not even a start tag we can find: let the XML parser report where it breaks.
+        return OntologyFormat.RDF_XML
+    name, namespace = root
+    if name == "RDF":
+        return OntologyFormat.RDF_XML
+    if name == "Ontology" and namespace in (_OWL_NS, None):
+        return OntologyFormat.OWL_XML
+    raise InputError(
+        f"unknown format: an XML document whose root element is <{name}>, not rdf:RDF "
+        "(RDF/XML) or Ontology (OWL/XML)",
+        path=path,
+        line=1,
+        hint="this may be a Protégé catalog or another XML file; pass the ontology itself",
+    )
+
+
+def _xml_root_tag(text: str) -> tuple[str, str | None] | None:
+    body = re.sub(r"<\?.*?\?>|<!--.*?-->|<!DOCTYPE[^[>]*(\[.*?\])?\s*>", "", text, flags=re.S)
+    match = re.search(r"<([A-Za-z_][\w.-]*:)?([A-Za-z_][\w.-]*)([^>]*)>", body)
+    if match is None:
+        return None
+    prefix, name, attributes = match.group(1), match.group(2), match.group(3)
+    key = f"xmlns:{prefix[:-1]}" if prefix else "xmlns"
+    ns = re.search(rf'{re.escape(key)}\s*=\s*["\']([^"\']*)["\']', attributes)
+    if prefix == "rdf:" and ns is None:
+        return name, _RDF_NS
+    return name, ns.group(1) if ns else None
+
+
+def _parse(text: str, data: bytes, detected: OntologyFormat, path: Path) -> rdflib.Graph:
+    if detected in (OntologyFormat.RDF_XML, OntologyFormat.OWL_XML):
+        _check_well_formed_xml(data, path)
+    if detected is OntologyFormat.OWL_XML:
+        return _parse_owl_xml(data, path)
+    if detected is OntologyFormat.JSON_LD:
+        try:
+            json.loads(text)
+        except json.JSONDecodeError as error:
+            raise InputError(
+                f"broken JSON: {error.msg}",
+                path=path,
+                line=error.lineno,
+                column=error.colno,
+                hint="fix the JSON-LD, or export the ontology as RDF/XML or Turtle",
+            ) from error
+    graph = rdflib.Graph()
+    try:
+        graph.parse(data=text, format=_RDFLIB_NAME[detected], publicID=path.resolve().as_uri())
+    except BadSyntax as error:
+        raise InputError(
+            f"{detected.value} syntax error: {error._why}",
+            path=path,
+            line=error.lines + 1,
+            hint=f"fix the {detected.value} there (a missing '.' or ';', or an undeclared prefix?)",
+        ) from error
+    except Exception as error:  # rdflib raises many unrelated exception types for bad input
+        line = _line_of(error)
+        raise InputError(
+            f"{detected.value} content error: {_clean_message(error)}",
+            path=path,
+            line=line,
+            hint="the file parses as XML/text but is not valid RDF; check the element or term "
+            "named here",
+        ) from error
+    return graph
+
+
+def _check_well_formed_xml(data: bytes, path: Path) -> None:
+    try:
+        ElementTree.parse(io.BytesIO(data))
+    except ElementTree.ParseError as error:
+        line, column = error.position
+        reason = str(error).split(":")[0]
+        if "unbound prefix" in reason:
+            reason += " (a namespace prefix is used but not declared with xmlns:…)"
+        if "no element found" in reason:
+            reason += " (the file is truncated: Protégé's save was interrupted?)"
+        raise InputError(
+            f"not well-formed XML: {reason}",
+            path=path,
+            line=line,
+            column=column + 1,
+            hint="fix the XML at that position, or save the ontology again from Protégé",
+        ) from error
+
+
+def _parse_owl_xml(data: bytes, path: Path) -> rdflib.Graph:
+    # rdflib has no OWL/XML parser; owlready2 has one. Parse into a scratch world and copy out.
+    import owlready2
+
+    from soho.triples import world_to_graph
+
+    world = owlready2.World()
+    try:
+        ontology = world.get_ontology(path.resolve().as_uri())
+        for iri in re.findall(rb"<Import>\s*([^<\s]+)\s*</Import>", data):
+            world.get_ontology(iri.decode()).loaded = True  # never fetched from the network
+        ontology.load(fileobj=io.BytesIO(data), format="owlxml")
+        return world_to_graph(world)
+    except Exception as error:
+        raise InputError(
+            f"OWL/XML content error: {_clean_message(error)}",
+            path=path,
+            hint="open the file in Protégé to see the offending axiom",
+        ) from error
+    finally:
+        world.close()
+
+
+def _line_of(error: BaseException) -> int | None:
+    getter = getattr(error, "getLineNumber", None)
+    if callable(getter):
+        try:
+            return int(getter())
+        except (TypeError, ValueError):
+            return None
+    match = re.search(r":(\d+):(\d+):", str(error))
+    return int(match.group(1)) if match else None
+
+
+def _clean_message(error: BaseException) -> str:
+    message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+    return re.sub(r"^file://\S+?:\d+:\d+:\s*", "", message)[:300]
+
+
+def _check_literals(graph: rdflib.Graph, path: Path, text: str) -> None:
+    for subject, predicate, obj in graph:
+        if isinstance(obj, rdflib.Literal) and len(obj) > MAX_LITERAL_CHARS:
+            raise InputError(
+                f"the value of {predicate} on {subject} is {len(obj):,} characters long "
+                f"(limit {MAX_LITERAL_CHARS:,})",
+                path=path,
+                line=line_of_iri(text, str(subject)),
+                hint="a literal that large is a pasted file or a generator bug; remove it",
+            )
+
+
+def line_of_iri(text: str, iri: str) -> int | None:
+    """Return the line where `iri` is first declared or mentioned in the file text, if found."""
+    local = iri.rsplit("#", 1)[-1] if "#" in iri else iri.rsplit("/", 1)[-1]
+    patterns = [
+        f'rdf:about="{iri}"',
+        f'IRI="{iri}"',
+        f"<{iri}>",
+        f'rdf:about="#{local}"',
+        f'rdf:ID="{local}"',
+        f'IRI="#{local}"',
+        f'abbreviatedIRI=":{local}"',
+        f":{local} ",
+    ]
+    for pattern in patterns:
+        index = text.find(pattern)
+        if index >= 0:
+            return text.count("\n", 0, index) + 1
+    return None

@@ -1,0 +1,534 @@
+"""A knowledge base: one owlready2 world holding the source files, inferences and runtime records.
+
+Graphs inside the world (so provenance and persistence are lookups, not bookkeeping):
+- one per source file (named by the file's URI), exactly the file's triples minus its header;
+- `urn:soho-cell:inferred:dl` (what the DL reasoner concluded) and `urn:soho-cell:inferred:rules`
+  (what SOHO's capability rules derived): both count as *inferred*;
+- `urn:soho-cell:records` (performance records, preference and expertise updates written at run
+  time): asserted, and for single-valued properties it overrides the source files.
+"""
+
+from __future__ import annotations
+
+import io
+import threading
+import time
+import uuid
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import rdflib
+
+from soho.errors import InconsistentOntologyError, QueryError, ReasonerError
+from soho.model import (
+    CellKnowledge,
+    Diagnostic,
+    Expertise,
+    Iri,
+    Preferences,
+    ReasonerInfo,
+    Severity,
+)
+from soho.query.extract import extract_knowledge
+from soho.query.view import (
+    DL_GRAPH,
+    RECORDS_GRAPH,
+    RULES_GRAPH,
+    GraphView,
+    local_name,
+    normalise_graph,
+)
+from soho.reasoning import dl
+from soho.reasoning.cache import CachedReasoning, ReasoningCache
+from soho.reasoning.explain import find_clashes
+from soho.reasoning.java import JavaRuntime
+from soho.reasoning.rules import run_rules
+from soho.sources import SourceSet
+from soho.triples import LiteralValue, TripleIndex, build_index, iter_world_quads
+from soho.validation.validate import ValidationReport, validate_graph
+from soho.vocab import SOHO
+
+RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
+OWL_NAMED_INDIVIDUAL = "http://www.w3.org/2002/07/owl#NamedIndividual"
+XSD = "http://www.w3.org/2001/XMLSchema#"
+#: Namespace of individuals we create at run time (performance records).
+RECORDS_NS = "https://soho-cell.org/records#"
+_HEADER_PREDICATES = {"http://www.w3.org/2002/07/owl#imports"}
+_OVERRIDABLE = frozenset(
+    {
+        SOHO.hasHandedness,
+        SOHO.prefersInstructionDetail,
+        SOHO.prefersLanguage,
+        SOHO.prefersAudioNotifications,
+        SOHO.prefersTextSize,
+        SOHO.prefersRobotInformation,
+        SOHO.usesDevice,
+        SOHO.prefersModality,
+        SOHO.hasExpertiseLevel,
+    }
+)
+
+
+@dataclass(frozen=True, slots=True)
+class ReasoningOutcome:
+    """What `reason()` did."""
+
+    info: ReasonerInfo
+    inferred_triples: int
+    rule_triples: int
+    diagnostics: tuple[Diagnostic, ...]
+
+
+class KnowledgeBase:
+    """Sources, reasoning, validation and typed queries over one owlready2 world.
+
+    Not thread-safe by itself (owlready2 is not): callers that share one instance across threads
+    hold `lock` around every call, as the cell service does.
+    """
+
+    def __init__(
+        self,
+        world: Any,
+        sources: SourceSet,
+        *,
+        cache: ReasoningCache | None = None,
+        store: Path | None = None,
+    ) -> None:
+        self.world = world
+        self.sources = sources
+        self.store = store
+        self.lock = threading.RLock()
+        self._cache = cache if cache is not None else ReasoningCache()
+        self._diagnostics: list[Diagnostic] = list(sources.diagnostics)
+        self._reasoner: ReasonerInfo | None = None
+        self._index: TripleIndex | None = None
+        self._knowledge: CellKnowledge | None = None
+
+    # --- construction --------------------------------------------------------------------
+    @classmethod
+    def from_sources(
+        cls, sources: SourceSet, *, store: Path | None = None, cache: ReasoningCache | None = None
+    ) -> KnowledgeBase:
+        """Create the world (in memory, or the SQLite `store`) and load every source into it."""
+        import owlready2
+
+        world = owlready2.World(filename=str(store)) if store else owlready2.World()
+        keep = {normalise_graph(RECORDS_GRAPH)}
+        for ontology in list(world.ontologies.values()):
+            if normalise_graph(ontology.base_iri) not in keep:
+                ontology.destroy()  # a store is rebuilt from today's files; records survive
+        for source in sources.sources:
+            _load_graph(world, source.graph_iri, _without_header(source.graph))
+        world.get_ontology(RECORDS_GRAPH)
+        kb = cls(world, sources, cache=cache, store=store)
+        kb._save()
+        return kb
+
+    def close(self) -> None:
+        """Persist (when backed by a store) and release the world."""
+        with self.lock:
+            self._save()
+            self.world.close()
+
+    def _save(self) -> None:
+        if self.store is not None:
+            self.world.save()
+
+    # --- reasoning -----------------------------------------------------------------------
+    @property
+    def reasoned(self) -> bool:
+        """Return whether reasoning has run on the current sources."""
+        return self._reasoner is not None
+
+    def reason(
+        self,
+        *,
+        use_cache: bool = True,
+        reasoner: str = "hermit",
+        timeout_s: float = dl.DEFAULT_TIMEOUT_S,
+    ) -> ReasoningOutcome:
+        """Run the DL reasoner (or reuse its cached result), then SOHO's rules.
+
+        Raises InconsistentOntologyError naming the clashes, ReasonerError if Java is missing.
+        """
+        with self.lock:
+            start = time.perf_counter()
+            key = f"{self.sources.content_key}-{reasoner}"
+            cached = self._cache.get(key) if use_cache else None
+            if cached is None:
+                cached = self._run_reasoner(reasoner, timeout_s)
+                self._cache.put(key, cached)
+                from_cache = False
+            else:
+                from_cache = True
+            if not cached.consistent:
+                raise InconsistentOntologyError(
+                    f"the ontology is inconsistent ({cached.reasoner} found no model)"
+                    + (":" if cached.clashes else "; no direct clash was found by our checks"),
+                    clashes=cached.clashes,
+                    hint="remove one of the contradicting assertions (Protégé: Reasoner > Start "
+                    "reasoner > Explain inconsistency shows the full justification)",
+                )
+            _replace_graph(self.world, DL_GRAPH, cached.triples)
+            rules = self._apply_rules()
+            notes = list(rules.diagnostics)
+            if cached.unsatisfiable_classes:
+                notes.append(
+                    Diagnostic(
+                        Severity.WARNING,
+                        "unsatisfiable-classes",
+                        "classes that can have no members: "
+                        + ", ".join(local_name(c) for c in cached.unsatisfiable_classes[:20]),
+                        hint="their definitions contradict each other; fix them before adding "
+                        "individuals to them",
+                    )
+                )
+            self._diagnostics = [*self.sources.diagnostics, *notes]
+            self._reasoner = ReasonerInfo(
+                name=cached.reasoner,
+                java=cached.java,
+                cached=from_cache,
+                seconds=time.perf_counter() - start if from_cache else cached.seconds,
+            )
+            self._save()
+            return ReasoningOutcome(self._reasoner, len(cached.triples), rules.count, tuple(notes))
+
+    def _source_ntriples(self) -> bytes:
+        graph = rdflib.Graph()
+        for source in self.sources.sources:
+            for triple in _without_header(source.graph):
+                graph.add(triple)
+        return graph.serialize(format="nt", encoding="utf-8")
+
+    def _run_reasoner(self, preference: str, timeout_s: float) -> CachedReasoning:
+        name, java = dl.choose_reasoner(preference)
+        ntriples = self._source_ntriples()
+        try:
+            if name == "Pellet":
+                result = dl.run_pellet(self.world, java)
+            else:
+                result = dl.run_hermit(ntriples, java, timeout_s=timeout_s)
+        except dl.ReasonerInconsistencyError:
+            clashes = find_clashes(GraphView(self._asserted_index()), self._unsatisfiable(java))
+            if not clashes:
+                clashes = [
+                    f"Pellet's justification: {axiom}" for axiom in dl.pellet_explanation(ntriples)
+                ]
+            return CachedReasoning(name, java.description, 0.0, False, (), (), tuple(clashes))
+        return CachedReasoning(
+            result.reasoner,
+            java.description,
+            result.seconds,
+            True,
+            result.triples,
+            result.unsatisfiable_classes,
+            (),
+        )
+
+    def _unsatisfiable(self, java: JavaRuntime) -> tuple[str, ...]:
+        # With the individuals removed the TBox alone is consistent; HermiT then names the
+        # unsatisfiable classes, and individuals typed with them are the culprits.
+        tbox = rdflib.Graph()
+        individuals = {
+            s
+            for s, _, o in self._union_graph().triples(
+                (None, rdflib.RDF.type, rdflib.OWL.NamedIndividual)
+            )
+        }
+        for triple in self._union_graph():
+            if triple[0] not in individuals:
+                tbox.add(triple)
+        try:
+            result = dl.run_hermit(
+                tbox.serialize(format="nt", encoding="utf-8"), java, timeout_s=30
+            )
+        except (dl.ReasonerInconsistencyError, ReasonerError):
+            return ()
+        return result.unsatisfiable_classes
+
+    def _union_graph(self) -> rdflib.Graph:
+        graph = rdflib.Graph()
+        for source in self.sources.sources:
+            for triple in _without_header(source.graph):
+                graph.add(triple)
+        return graph
+
+    def _asserted_index(self) -> TripleIndex:
+        index = build_index(self.world)
+        for props in index.objects.values():
+            for values in props.values():
+                values[:] = [
+                    (o, g) for o, g in values if normalise_graph(g) not in (DL_GRAPH, RULES_GRAPH)
+                ]
+        return index
+
+    @dataclass(frozen=True, slots=True)
+    class _RuleCount:
+        count: int
+        diagnostics: tuple[Diagnostic, ...]
+
+    def _apply_rules(self) -> KnowledgeBase._RuleCount:
+        _replace_graph(self.world, RULES_GRAPH, ())
+        view = GraphView(self._effective_index())
+        result = run_rules(view)
+        _replace_graph(self.world, RULES_GRAPH, result.triples)
+        self._invalidate()
+        return self._RuleCount(len(result.triples), result.diagnostics + tuple(_kind_notes(view)))
+
+    # --- reading -------------------------------------------------------------------------
+    def _invalidate(self) -> None:
+        self._index = None
+        self._knowledge = None
+
+    def _effective_index(self) -> TripleIndex:
+        """Return the index of all graphs, with run-time overrides hiding the files' values."""
+        index = build_index(self.world)
+        records = normalise_graph(RECORDS_GRAPH)
+        for object_props in index.objects.values():
+            _override(object_props, records)
+        for literal_props in index.literals.values():
+            _override(literal_props, records)
+        return index
+
+    def view(self) -> GraphView:
+        """Return a view of the reasoned graph (reasoning first if it has not run)."""
+        with self.lock:
+            if not self.reasoned:
+                self.reason()
+            if self._index is None:
+                self._index = self._effective_index()
+            return GraphView(self._index)
+
+    def knowledge(self) -> CellKnowledge:
+        """Return the typed answers, computed once per change of the knowledge base."""
+        with self.lock:
+            if self._knowledge is None:
+                view = self.view()
+                assert self._reasoner is not None
+                self._knowledge = extract_knowledge(view, self._reasoner, self._diagnostics)
+            return self._knowledge
+
+    def rdflib_graph(self, *, include_inferred: bool = True) -> rdflib.Graph:
+        """Return the effective graph (sources + records, plus inferences) as an rdflib graph."""
+        with self.lock:
+            index = self.view().index if include_inferred else self._asserted_index()
+            return index_to_graph(index, include_inferred=include_inferred)
+
+    def validate(self) -> ValidationReport:
+        """Validate the reasoned graph against the bundled SHACL shapes (closed world)."""
+        with self.lock:
+            return validate_graph(self.rdflib_graph(), self.sources)
+
+    # --- writing (run-time records) ------------------------------------------------------
+    def add_performance_record(
+        self,
+        *,
+        worker: Iri,
+        function: Iri,
+        duration_s: float,
+        outcome: str = "success",
+        accuracy: float | None = None,
+        timestamp: datetime | None = None,
+    ) -> Iri:
+        """Append one execution of `function` by `worker`; return the new record's IRI."""
+        with self.lock:
+            knowledge = self.knowledge()
+            if worker not in {w.iri for w in knowledge.workers}:
+                raise QueryError(
+                    f"no worker <{worker}> in the knowledge base",
+                    hint="use a worker IRI from GET /workers or soho inspect",
+                )
+            if function not in knowledge.functions:
+                raise QueryError(f"no function <{function}> in the knowledge base")
+            if not duration_s >= 0 or duration_s == float("inf"):
+                raise QueryError(f"duration {duration_s!r} s is not a finite value ≥ 0")
+            when = (timestamp or datetime.now(UTC)).isoformat()
+            record = f"{RECORDS_NS}perf-{uuid.uuid4().hex}"
+            triples: list[tuple[str, str, str | LiteralValue]] = [
+                (record, RDF_TYPE, SOHO.WorkerTaskPerformance),
+                (record, RDF_TYPE, OWL_NAMED_INDIVIDUAL),
+                (record, SOHO.isPerformanceOf, worker),
+                (record, SOHO.concernsFunction, function),
+                (record, SOHO.hasMeasuredDuration, _decimal(duration_s)),
+                (record, SOHO.hasOutcome, LiteralValue(outcome, outcome, None, None)),
+                (record, SOHO.hasTimestamp, LiteralValue(when, when, f"{XSD}dateTime", None)),
+            ]
+            if accuracy is not None:
+                triples.append((record, SOHO.hasAccuracy, _decimal(accuracy)))
+            _append_graph(self.world, RECORDS_GRAPH, triples)
+            self._invalidate()
+            self._save()
+            return record
+
+    def set_preferences(self, worker: Iri, preferences: Preferences) -> None:
+        """Replace a worker's preferences (recorded as run-time overrides of the files)."""
+        with self.lock:
+            self._require_worker(worker)
+            single = {
+                SOHO.hasHandedness: preferences.handedness.value,
+                SOHO.prefersInstructionDetail: preferences.instruction_detail.value,
+                SOHO.prefersLanguage: preferences.language,
+                SOHO.prefersAudioNotifications: "true" if preferences.audio else "false",
+                SOHO.prefersTextSize: preferences.text_size,
+                SOHO.prefersRobotInformation: preferences.robot_information,
+            }
+            triples: list[tuple[str, str, str | LiteralValue]] = []
+            for prop, value in single.items():
+                datatype = f"{XSD}boolean" if prop == SOHO.prefersAudioNotifications else None
+                triples.append((worker, prop, LiteralValue(value, value, datatype, None)))
+            triples += [
+                (worker, SOHO.usesDevice, LiteralValue(d, d, None, None))
+                for d in preferences.devices
+            ]
+            triples += [
+                (worker, SOHO.prefersModality, LiteralValue(m, m, None, None))
+                for m in preferences.modalities
+            ]
+            _remove_from_graph(
+                self.world,
+                RECORDS_GRAPH,
+                worker,
+                {p for p, _ in single.items()} | {SOHO.usesDevice, SOHO.prefersModality},
+            )
+            _append_graph(self.world, RECORDS_GRAPH, triples)
+            self._invalidate()
+            self._save()
+
+    def set_expertise(self, worker: Iri, level: Expertise) -> None:
+        """Record a new expertise level for a worker; the capability rules are re-applied."""
+        with self.lock:
+            self._require_worker(worker)
+            view = self.view()
+            individuals = [
+                i
+                for i in view.instances(SOHO.ExpertiseLevel)
+                if local_name(i).lower() == level.value
+            ]
+            if not individuals:
+                raise QueryError(f"the TBox has no ExpertiseLevel individual {level.value!r}")
+            _remove_from_graph(self.world, RECORDS_GRAPH, worker, {SOHO.hasExpertiseLevel})
+            _append_graph(
+                self.world, RECORDS_GRAPH, [(worker, SOHO.hasExpertiseLevel, individuals[0])]
+            )
+            self._apply_rules()
+            self._save()
+
+    def _require_worker(self, worker: Iri) -> None:
+        if worker not in {w.iri for w in self.knowledge().workers}:
+            raise QueryError(f"no worker <{worker}> in the knowledge base")
+
+
+def _override(props: Mapping[str, list[Any]], records: str) -> None:
+    for prop in _OVERRIDABLE & props.keys():
+        values = props[prop]
+        if any(normalise_graph(g) == records for _, g in values):
+            values[:] = [(v, g) for v, g in values if normalise_graph(g) == records]
+
+
+def _kind_notes(view: GraphView) -> list[Diagnostic]:
+    from soho.reasoning.rules import all_agents, kind_conflicts
+
+    return kind_conflicts(view, all_agents(view))
+
+
+def _decimal(value: float) -> LiteralValue:
+    text = repr(float(value))
+    return LiteralValue(float(value), text, f"{XSD}decimal", None)
+
+
+def _without_header(graph: rdflib.Graph) -> rdflib.Graph:
+    """Return the graph without owl:Ontology declarations and imports (the world tracks files)."""
+    header = {s for s in graph.subjects(rdflib.RDF.type, rdflib.OWL.Ontology)}
+    if not header:
+        return graph
+    result = rdflib.Graph()
+    for s, p, o in graph:
+        if s in header and (
+            str(p) in _HEADER_PREDICATES or (p == rdflib.RDF.type and o == rdflib.OWL.Ontology)
+        ):
+            continue
+        result.add((s, p, o))
+    return result
+
+
+def _load_graph(world: Any, graph_iri: str, graph: rdflib.Graph) -> None:
+    ontology = world.get_ontology(graph_iri)
+    data = graph.serialize(format="nt", encoding="utf-8")
+    ontology.load(fileobj=io.BytesIO(data), format="ntriples", reload=True)
+
+
+def _nt_term(term: str | LiteralValue) -> str:
+    if isinstance(term, LiteralValue):
+        text = rdflib.Literal(term.lexical).n3()
+        if term.language:
+            return f"{text}@{term.language}"
+        if term.datatype:
+            return f"{text}^^<{term.datatype}>"
+        return text
+    return f"<{term}>"
+
+
+def _replace_graph(world: Any, graph_iri: str, triples: Sequence[tuple[str, str, Any]]) -> None:
+    for existing in list(world.ontologies.values()):
+        if normalise_graph(existing.base_iri) == normalise_graph(graph_iri):
+            existing.destroy()
+    ontology = world.get_ontology(graph_iri)
+    lines = "".join(f"{_nt_term(s)} {_nt_term(p)} {_nt_term(o)} .\n" for s, p, o in triples)
+    ontology.load(fileobj=io.BytesIO(lines.encode("utf-8")), format="ntriples", reload=True)
+
+
+def _append_graph(world: Any, graph_iri: str, triples: Sequence[tuple[str, str, Any]]) -> None:
+    existing = [
+        (s, p, o)
+        for g, s, p, o in _graph_quads(world)
+        if normalise_graph(g) == normalise_graph(graph_iri)
+    ]
+    _replace_graph(world, graph_iri, [*existing, *triples])
+
+
+def _remove_from_graph(world: Any, graph_iri: str, subject: str, props: set[str]) -> None:
+    kept = [
+        (s, p, o)
+        for g, s, p, o in _graph_quads(world)
+        if normalise_graph(g) == normalise_graph(graph_iri) and not (s == subject and p in props)
+    ]
+    _replace_graph(world, graph_iri, kept)
+
+
+def _graph_quads(world: Any) -> list[tuple[str, str, str, Any]]:
+    return list(iter_world_quads(world))
+
+
+def index_to_graph(index: TripleIndex, *, include_inferred: bool = True) -> rdflib.Graph:
+    """Return an rdflib graph of an index's triples (blank nodes kept distinct)."""
+    from soho.query.view import is_inferred_graph
+
+    graph = rdflib.Graph()
+    blanks: dict[str, rdflib.BNode] = {}
+
+    def node(term: str) -> rdflib.term.Node:
+        if term.startswith("_:"):
+            return blanks.setdefault(term, rdflib.BNode())
+        return rdflib.URIRef(term)
+
+    for s, props in index.objects.items():
+        for p, values in props.items():
+            for o, g in values:
+                if include_inferred or not is_inferred_graph(g):
+                    graph.add((node(s), rdflib.URIRef(p), node(o)))
+    for s, lit_props in index.literals.items():
+        for p, lits in lit_props.items():
+            for value, g in lits:
+                if not include_inferred and is_inferred_graph(g):
+                    continue
+                if value.language:
+                    literal = rdflib.Literal(value.lexical, lang=value.language)
+                elif value.datatype:
+                    literal = rdflib.Literal(value.lexical, datatype=rdflib.URIRef(value.datatype))
+                else:
+                    literal = rdflib.Literal(value.lexical)
+                graph.add((node(s), rdflib.URIRef(p), literal))
+    return graph
