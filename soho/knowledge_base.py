@@ -47,7 +47,13 @@ from soho.reasoning.explain import find_clashes
 from soho.reasoning.java import JavaRuntime
 from soho.reasoning.rules import run_rules
 from soho.sources import SourceSet
-from soho.triples import LiteralValue, TripleIndex, build_index, iter_world_quads
+from soho.triples import (
+    LiteralValue,
+    TripleIndex,
+    build_index,
+    iter_world_quads,
+    to_rdflib_literal,
+)
 from soho.validation.validate import ValidationReport, validate_graph
 from soho.vocab import SOHO
 
@@ -524,11 +530,5 @@ def index_to_graph(index: TripleIndex, *, include_inferred: bool = True) -> rdfl
             for value, g in lits:
                 if not include_inferred and is_inferred_graph(g):
                     continue
-                if value.language:
-                    literal = rdflib.Literal(value.lexical, lang=value.language)
-                elif value.datatype:
-                    literal = rdflib.Literal(value.lexical, datatype=rdflib.URIRef(value.datatype))
-                else:
-                    literal = rdflib.Literal(value.lexical)
-                graph.add((node(s), rdflib.URIRef(p), literal))
+                graph.add((node(s), rdflib.URIRef(p), to_rdflib_literal(value)))
     return graph

@@ -116,7 +116,8 @@ def _to_node(term: Term, blanks: dict[str, rdflib.BNode]) -> Node:
     return rdflib.URIRef(term)
 
 
-def _to_literal(value: LiteralValue) -> rdflib.Literal:
+def to_rdflib_literal(value: LiteralValue) -> rdflib.Literal:
+    """Return the rdflib literal (xsd:string as a plain literal, as RDF 1.1 equates them)."""
     if value.language:
         return rdflib.Literal(value.lexical, lang=value.language)
     if value.datatype and not value.datatype.endswith("#string"):
@@ -132,7 +133,7 @@ def world_to_graph(world: Any, *, exclude_graphs: Iterable[str] = ()) -> rdflib.
     for context, s, p, o in iter_world_quads(world):
         if context in excluded:
             continue
-        obj = _to_literal(o) if isinstance(o, LiteralValue) else _to_node(o, blanks)
+        obj = to_rdflib_literal(o) if isinstance(o, LiteralValue) else _to_node(o, blanks)
         graph.add((_to_node(s, blanks), rdflib.URIRef(p), obj))
     return graph
 

@@ -13,125 +13,251 @@ class SOHO:
     """Terms in SOHO's namespace."""
 
     NS: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#"
-    ActingCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActingCapability"  # class
+    ActingCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActingCapability"  # class
+    )
     Action: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Action"  # class
-    ActionExecutionFailure: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActionExecutionFailure"  # class
-    ActionExecutionResult: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActionExecutionResult"  # class
+    ActionExecutionFailure: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActionExecutionFailure"  # class
+    )
+    ActionExecutionResult: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActionExecutionResult"  # class
+    )
     AgentBehavior: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AgentBehavior"  # class
-    ArmTrajectoryExecution: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ArmTrajectoryExecution"  # class
+    ArmTrajectoryExecution: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ArmTrajectoryExecution"  # class
+    )
     Assembly: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Assembly"  # class
     Automated: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Automated"  # class
-    AutonomousAgent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousAgent"  # class
-    AutonomousRobot: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousRobot"  # class
+    AutonomousAgent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousAgent"  # class
+    )
+    AutonomousRobot: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousRobot"  # class
+    )
     AutonomyLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomyLevel"  # class
-    BehaviorPreference: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#BehaviorPreference"  # class
-    BinaryProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#BinaryProductionLocation"  # class
+    BehaviorPreference: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#BehaviorPreference"  # class
+    )
+    BinaryProductionLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#BinaryProductionLocation"  # class
+    )
     BodyPosition: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#BodyPosition"  # class
     Branch: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Branch"  # class
     Capability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Capability"  # class
-    ChangeMagnitude: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ChangeMagnitude"  # class
+    ChangeMagnitude: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ChangeMagnitude"  # class
+    )
     ChangeOver: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ChangeOver"  # class
     Channel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Channel"  # class
     Cobot: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Cobot"  # class
-    CognitiveProcess: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CognitiveProcess"  # class
-    CollaborativeProcess: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CollaborativeProcess"  # class
+    CognitiveProcess: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CognitiveProcess"  # class
+    )
+    CollaborativeProcess: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CollaborativeProcess"  # class
+    )
     Collect: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Collect"  # class
     Communication: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Communication"  # class
     ComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ComplexTask"  # class
-    CompoundProductionGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundProductionGoal"  # class
-    CompoundWorkPiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundWorkPiece"  # class
-    ConjunctiveComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ConjunctiveComplexTask"  # class
+    CompoundProductionGoal: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundProductionGoal"  # class
+    )
+    CompoundWorkPiece: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundWorkPiece"  # class
+    )
+    ConjunctiveComplexTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ConjunctiveComplexTask"  # class
+    )
     Convert: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Convert"  # class
     Decrease: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Decrease"  # class
     Disassembly: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Disassembly"  # class
-    DiscreteSpaceRegion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#DiscreteSpaceRegion"  # class
-    DisjunctiveComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#DisjunctiveComplexTask"  # class
-    EnvironmentProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#EnvironmentProperty"  # class
-    EnvironmentRelatedEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#EnvironmentRelatedEvent"  # class
+    DiscreteSpaceRegion: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#DiscreteSpaceRegion"  # class
+    )
+    DisjunctiveComplexTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#DisjunctiveComplexTask"  # class
+    )
+    EnvironmentProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#EnvironmentProperty"  # class
+    )
+    EnvironmentRelatedEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#EnvironmentRelatedEvent"  # class
+    )
     Ergonomics: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Ergonomics"  # class
     ExecutionNorm: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ExecutionNorm"  # class
     ExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ExpertiseLevel"  # class
     FullyAutonomy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#FullyAutonomy"  # class
     Function: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Function"  # class
     GoalOrdering: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#GoalOrdering"  # class
-    GraspObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#GraspObjectCapability"  # class
+    GraspObjectCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#GraspObjectCapability"  # class
+    )
     HRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HRCTask"  # class
-    HighExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HighExpertiseLevel"  # class
+    HighExpertiseLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HighExpertiseLevel"  # class
+    )
     HumaAccuracy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumaAccuracy"  # class
     Human: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Human"  # class
     HumanAction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanAction"  # class
     HumanBehavior: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBehavior"  # class
-    HumanBehaviorMonitoring: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBehaviorMonitoring"  # class
-    HumanBehaviorPerception: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBehaviorPerception"  # class
-    HumanBodyProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBodyProperty"  # class
+    HumanBehaviorMonitoring: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBehaviorMonitoring"  # class
+    )
+    HumanBehaviorPerception: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBehaviorPerception"  # class
+    )
+    HumanBodyProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanBodyProperty"  # class
+    )
     HumanExpertise: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanExpertise"  # class
     HumanFunction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanFunction"  # class
-    HumanHealthProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanHealthProperty"  # class
-    HumanPerformanceProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanPerformanceProperty"  # class
-    HumanPhysicalProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanPhysicalProperty"  # class
-    HumanRelatedEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanRelatedEvent"  # class
+    HumanHealthProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanHealthProperty"  # class
+    )
+    HumanPerformanceProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanPerformanceProperty"  # class
+    )
+    HumanPhysicalProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanPhysicalProperty"  # class
+    )
+    HumanRelatedEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanRelatedEvent"  # class
+    )
     HumanSpeed: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanSpeed"  # class
     HumanWorker: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanWorker"  # temporary
-    HumanWorkerProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanWorkerProperty"  # class
+    HumanWorkerProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanWorkerProperty"  # class
+    )
     Increase: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Increase"  # class
     Independent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Independent"  # class
-    IndependentHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#IndependentHRCTask"  # class
+    IndependentHRCTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#IndependentHRCTask"  # class
+    )
     Inspection: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Inspection"  # class
-    InteractionModality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#InteractionModality"  # class
+    InteractionModality: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#InteractionModality"  # class
+    )
     Join: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Join"  # class
     JointAction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#JointAction"  # class
-    LowExperitseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#LowExperitseLevel"  # class
+    LowExperitseLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#LowExperitseLevel"  # class
+    )
     Machine: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Machine"  # class
     ManualGuidance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ManualGuidance"  # class
-    MediumExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MediumExpertiseLevel"  # class
-    MentalStateEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MentalStateEvent"  # class
+    MediumExpertiseLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MediumExpertiseLevel"  # class
+    )
+    MentalStateEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MentalStateEvent"  # class
+    )
     MentalStatus: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MentalStatus"  # class
     Motion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Motion"  # class
     MoveObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObject"  # class
-    MoveObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObjectCapability"  # class
-    MulticapacityProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MulticapacityProductionLocation"  # class
-    ObjectManipulation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObjectManipulation"  # class
+    MoveObjectCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObjectCapability"  # class
+    )
+    MulticapacityProductionLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MulticapacityProductionLocation"  # class
+    )
+    ObjectManipulation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObjectManipulation"  # class
+    )
     ObjectProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObjectProperty"  # class
-    ObservableFeature: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservableFeature"  # class
-    ObservableProductionFeature: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservableProductionFeature"  # class
+    ObservableFeature: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservableFeature"  # class
+    )
+    ObservableProductionFeature: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservableProductionFeature"  # class
+    )
     ObservedEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservedEvent"  # class
-    ObservedHealthEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservedHealthEvent"  # class
-    ObservedIntention: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservedIntention"  # class
-    OperativeConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#OperativeConstraint"  # class
-    ParallelExecutionConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ParallelExecutionConstraint"  # class
-    PathTrajectoryExecution: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PathTrajectoryExecution"  # class
-    PerceptionProcess: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PerceptionProcess"  # class
-    PhysiologicalStateEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PhysiologicalStateEvent"  # class
-    PhysiologicalStatus: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PhysiologicalStatus"  # class
+    ObservedHealthEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservedHealthEvent"  # class
+    )
+    ObservedIntention: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ObservedIntention"  # class
+    )
+    OperativeConstraint: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#OperativeConstraint"  # class
+    )
+    ParallelExecutionConstraint: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ParallelExecutionConstraint"  # class
+    )
+    PathTrajectoryExecution: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PathTrajectoryExecution"  # class
+    )
+    PerceptionProcess: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PerceptionProcess"  # class
+    )
+    PhysiologicalStateEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PhysiologicalStateEvent"  # class
+    )
+    PhysiologicalStatus: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PhysiologicalStatus"  # class
+    )
     PickObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PickObject"  # class
     PickPlace: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PickPlace"  # class
     PlaceObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObject"  # class
-    PlaceObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObjectCapability"  # class
+    PlaceObjectCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObjectCapability"  # class
+    )
     Posture: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Posture"  # class
-    PrecedenceConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PrecedenceConstraint"  # class
-    ProductionAction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionAction"  # class
-    ProductionActionRelatedEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionActionRelatedEvent"  # class
-    ProductionError: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionError"  # class
-    ProductionFailure: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionFailure"  # class
+    PrecedenceConstraint: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PrecedenceConstraint"  # class
+    )
+    ProductionAction: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionAction"  # class
+    )
+    ProductionActionRelatedEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionActionRelatedEvent"  # class
+    )
+    ProductionError: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionError"  # class
+    )
+    ProductionFailure: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionFailure"  # class
+    )
     ProductionGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionGoal"  # class
-    ProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionLocation"  # class
-    ProductionMethod: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionMethod"  # class
+    ProductionLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionLocation"  # class
+    )
+    ProductionMethod: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionMethod"  # class
+    )
     ProductionNorm: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionNorm"  # class
-    ProductionObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionObject"  # class
+    ProductionObject: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionObject"  # class
+    )
     ProductionPlan: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionPlan"  # class
-    ProductionProcess: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionProcess"  # class
-    ProductionProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionProperty"  # class
-    ProductionRelatedEvent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionRelatedEvent"  # class
-    ProductionResource: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionResource"  # class
-    ProductionResult: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionResult"  # class
-    ProductionSpaceRegion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionSpaceRegion"  # class
+    ProductionProcess: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionProcess"  # class
+    )
+    ProductionProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionProperty"  # class
+    )
+    ProductionRelatedEvent: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionRelatedEvent"  # class
+    )
+    ProductionResource: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionResource"  # class
+    )
+    ProductionResult: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionResult"  # class
+    )
+    ProductionSpaceRegion: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionSpaceRegion"  # class
+    )
     ProductionTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionTask"  # class
     Receive: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Receive"  # class
     Reclassify: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Reclassify"  # class
     Release: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Release"  # class
-    RemoteControlled: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RemoteControlled"  # class
+    RemoteControlled: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RemoteControlled"  # class
+    )
     RiskLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RiskLevel"  # class
-    RobotActingPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotActingPart"  # class
+    RobotActingPart: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotActingPart"  # class
+    )
     RobotAction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotAction"  # class
     RobotAutonomy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotAutonomy"  # class
     RobotBehavior: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotBehavior"  # class
@@ -139,38 +265,70 @@ class SOHO:
     RobotInterface: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotInterface"  # class
     RobotMotion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotMotion"  # class
     RobotPayload: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotPayload"  # class
-    RobotPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotPerformance"  # class
+    RobotPerformance: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotPerformance"  # class
+    )
     RobotPrecision: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotPrecision"  # class
     RobotProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotProperty"  # class
-    RobotSensingPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotSensingPart"  # class
+    RobotSensingPart: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotSensingPart"  # class
+    )
     RobotSpeed: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotSpeed"  # class
-    RobotTaskAccuracy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotTaskAccuracy"  # class
-    RobotTaskPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotTaskPerformance"  # class
-    SafetyAttribute: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SafetyAttribute"  # class
+    RobotTaskAccuracy: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotTaskAccuracy"  # class
+    )
+    RobotTaskPerformance: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#RobotTaskPerformance"  # class
+    )
+    SafetyAttribute: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SafetyAttribute"  # class
+    )
     Schedule: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Schedule"  # class
     Screw: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Screw"  # class
     SemiAutonomy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SemiAutonomy"  # class
     Send: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Send"  # class
     Sense: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Sense"  # class
-    SensingCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SensingCapability"  # class
+    SensingCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SensingCapability"  # class
+    )
     Sequential: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Sequential"  # class
-    SequentialExecutionConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialExecutionConstraint"  # temporary
-    SequentialHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialHRCTask"  # class
-    SharableProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableProductionLocation"  # class
-    SharableSpaceRegion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableSpaceRegion"  # class
-    SharableSpatialLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableSpatialLocation"  # class
+    SequentialExecutionConstraint: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialExecutionConstraint"  # temporary
+    )
+    SequentialHRCTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialHRCTask"  # class
+    )
+    SharableProductionLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableProductionLocation"  # class
+    )
+    SharableSpaceRegion: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableSpaceRegion"  # class
+    )
+    SharableSpatialLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableSpatialLocation"  # class
+    )
     SimpleTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleTask"  # class
-    SimpleWorkpiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleWorkpiece"  # class
+    SimpleWorkpiece: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleWorkpiece"  # class
+    )
     Simultaneous: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Simultaneous"  # class
-    SimultaneousHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimultaneousHRCTask"  # class
+    SimultaneousHRCTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimultaneousHRCTask"  # class
+    )
     SocialGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SocialGoal"  # class
-    SpatialLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SpatialLocation"  # class
+    SpatialLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SpatialLocation"  # class
+    )
     Stabilize: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Stabilize"  # class
     Store: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Store"  # class
     StowObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#StowObject"  # class
     Supportive: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Supportive"  # class
-    SupportiveHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SupportiveHRCTask"  # class
-    SynchronousHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SynchronousHRCTask"  # temporary
+    SupportiveHRCTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SupportiveHRCTask"  # class
+    )
+    SynchronousHRCTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SynchronousHRCTask"  # temporary
+    )
     Teleoperation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Teleoperation"  # class
     Test: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Test"  # class
     Tool: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Tool"  # class
@@ -182,94 +340,232 @@ class SOHO:
     WorkerBehavior: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerBehavior"  # class
     WorkerBodyPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerBodyPart"  # class
     WorkerLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerLevel"  # class
-    WorkerPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerPerformance"  # class
-    WorkerQuality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerQuality"  # temporary
-    WorkerTaskAccuracy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskAccuracy"  # class
-    WorkerTaskPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskPerformance"  # class
-    canBeAssignedTo: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBeAssignedTo"  # object property
-    canBePerformedBy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBePerformedBy"  # object property
-    canPerform: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canPerform"  # object property
-    concernsFunction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#concernsFunction"  # temporary
-    constrains: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#constrains"  # object property
+    WorkerPerformance: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerPerformance"  # class
+    )
+    WorkerQuality: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerQuality"  # temporary
+    )
+    WorkerTaskAccuracy: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskAccuracy"  # class
+    )
+    WorkerTaskPerformance: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskPerformance"  # class
+    )
+    canBeAssignedTo: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBeAssignedTo"  # object property
+    )
+    canBePerformedBy: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBePerformedBy"  # object property
+    )
+    canPerform: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canPerform"  # object property
+    )
+    concernsFunction: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#concernsFunction"  # temporary
+    )
+    constrains: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#constrains"  # object property
+    )
     hasAccuracy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasAccuracy"  # temporary
-    hasActuatingPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasActuatingPart"  # object property
-    hasApproachOffsetX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetX"  # temporary
-    hasApproachOffsetY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetY"  # temporary
-    hasApproachOffsetZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetZ"  # temporary
-    hasCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCapability"  # object property
-    hasCoordinate: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCoordinate"  # data property
-    hasDuration: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDuration"  # data property
-    hasDurationUncertainty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDurationUncertainty"  # data property
-    hasEffectOn: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasEffectOn"  # object property
-    hasEmbodiment: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasEmbodiment"  # object property
-    hasExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseLevel"  # temporary
-    hasExpertiseRank: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseRank"  # temporary
-    hasExtendedInstruction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExtendedInstruction"  # temporary
-    hasFunctionParameter: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasFunctionParameter"  # data property
+    hasActuatingPart: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasActuatingPart"  # object property
+    )
+    hasApproachOffsetX: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetX"  # temporary
+    )
+    hasApproachOffsetY: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetY"  # temporary
+    )
+    hasApproachOffsetZ: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetZ"  # temporary
+    )
+    hasCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCapability"  # object property
+    )
+    hasCoordinate: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCoordinate"  # data property
+    )
+    hasDuration: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDuration"  # data property
+    )
+    hasDurationUncertainty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDurationUncertainty"  # data property
+    )
+    hasEffectOn: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasEffectOn"  # object property
+    )
+    hasEmbodiment: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasEmbodiment"  # object property
+    )
+    hasExpertiseLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseLevel"  # temporary
+    )
+    hasExpertiseRank: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseRank"  # temporary
+    )
+    hasExtendedInstruction: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExtendedInstruction"  # temporary
+    )
+    hasFunctionParameter: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasFunctionParameter"  # data property
+    )
     hasGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGoal"  # data property
-    hasGraspOffsetX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetX"  # temporary
-    hasGraspOffsetY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetY"  # temporary
-    hasGraspOffsetZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetZ"  # temporary
-    hasHandedness: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasHandedness"  # temporary
+    hasGraspOffsetX: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetX"  # temporary
+    )
+    hasGraspOffsetY: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetY"  # temporary
+    )
+    hasGraspOffsetZ: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetZ"  # temporary
+    )
+    hasHandedness: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasHandedness"  # temporary
+    )
     hasId: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasId"  # data property
-    hasInitialSetting: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasInitialSetting"  # object property
+    hasInitialSetting: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasInitialSetting"  # object property
+    )
     hasLabel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasLabel"  # data property
-    hasMaxSpaceCapacity: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMaxSpaceCapacity"  # data property
-    hasMeasuredDuration: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMeasuredDuration"  # temporary
-    hasMinSpaceCapacity: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMinSpaceCapacity"  # data property
+    hasMaxSpaceCapacity: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMaxSpaceCapacity"  # data property
+    )
+    hasMeasuredDuration: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMeasuredDuration"  # temporary
+    )
+    hasMinSpaceCapacity: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMinSpaceCapacity"  # data property
+    )
     hasName: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasName"  # data property
-    hasObservableProperty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasObservableProperty"  # object property
+    hasObservableProperty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasObservableProperty"  # object property
+    )
     hasOutcome: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasOutcome"  # temporary
-    hasPlainInstruction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPlainInstruction"  # temporary
+    hasPlainInstruction: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPlainInstruction"  # temporary
+    )
     hasPositionX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionX"  # temporary
     hasPositionY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionY"  # temporary
     hasPositionZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionZ"  # temporary
-    hasProcedureDescription: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureDescription"  # data property
-    hasProcedureId: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureId"  # data property
-    hasProcedureName: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureName"  # data property
-    hasProcedureParameter: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureParameter"  # data property
-    hasProductionSetting: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProductionSetting"  # object property
+    hasProcedureDescription: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureDescription"  # data property
+    )
+    hasProcedureId: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureId"  # data property
+    )
+    hasProcedureName: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureName"  # data property
+    )
+    hasProcedureParameter: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureParameter"  # data property
+    )
+    hasProductionSetting: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProductionSetting"  # object property
+    )
     hasProductionSpaceRegionValue: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProductionSpaceRegionValue"  # data property
-    hasQualityName: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityName"  # temporary
-    hasQualityValue: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityValue"  # temporary
-    hasResultingSetting: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasResultingSetting"  # object property
-    hasRobotPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasRobotPart"  # object property
-    hasSensingPart: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSensingPart"  # object property
+    hasQualityName: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityName"  # temporary
+    )
+    hasQualityValue: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityValue"  # temporary
+    )
+    hasResultingSetting: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasResultingSetting"  # object property
+    )
+    hasRobotPart: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasRobotPart"  # object property
+    )
+    hasSensingPart: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSensingPart"  # object property
+    )
     hasSizeX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeX"  # temporary
     hasSizeY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeY"  # temporary
     hasSizeZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeZ"  # temporary
-    hasSpaceAvailabilityLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSpaceAvailabilityLevel"  # data property
+    hasSpaceAvailabilityLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSpaceAvailabilityLevel"  # data property
+    )
     hasSurname: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSurname"  # data property
     hasTarget: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasTarget"  # object property
     hasTimestamp: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasTimestamp"  # temporary
-    hasUncertainty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertainty"  # data property
-    hasUncertaintyIndex: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertaintyIndex"  # temporary
-    hasWorkerQuality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasWorkerQuality"  # temporary
+    hasUncertainty: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertainty"  # data property
+    )
+    hasUncertaintyIndex: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertaintyIndex"  # temporary
+    )
+    hasWorkerQuality: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasWorkerQuality"  # temporary
+    )
     hasYaw: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasYaw"  # temporary
-    isAlternativeOf: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isAlternativeOf"  # object property
-    isConstrainedGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isConstrainedGoal"  # object property
-    isConstrrainedTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isConstrrainedTask"  # object property
-    isFirstGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstGoal"  # object property
-    isFirstTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstTask"  # object property
-    isFunctionOf: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFunctionOf"  # object property
+    isAlternativeOf: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isAlternativeOf"  # object property
+    )
+    isConstrainedGoal: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isConstrainedGoal"  # object property
+    )
+    isConstrrainedTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isConstrrainedTask"  # object property
+    )
+    isFirstGoal: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstGoal"  # object property
+    )
+    isFirstTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstTask"  # object property
+    )
+    isFunctionOf: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFunctionOf"  # object property
+    )
     isLocatedAt: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isLocatedAt"  # temporary
-    isObservableThrough: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isObservableThrough"  # object property
-    isPerformanceOf: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isPerformanceOf"  # temporary
-    isSecondGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondGoal"  # object property
-    isSecondTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondTask"  # object property
-    prefersAudioNotifications: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersAudioNotifications"  # temporary
-    prefersInstructionDetail: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersInstructionDetail"  # temporary
-    prefersLanguage: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersLanguage"  # temporary
-    prefersModality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersModality"  # temporary
-    prefersRobotInformation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersRobotInformation"  # temporary
-    prefersTextSize: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersTextSize"  # temporary
+    isObservableThrough: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isObservableThrough"  # object property
+    )
+    isPerformanceOf: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isPerformanceOf"  # temporary
+    )
+    isSecondGoal: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondGoal"  # object property
+    )
+    isSecondTask: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondTask"  # object property
+    )
+    prefersAudioNotifications: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersAudioNotifications"  # temporary
+    )
+    prefersInstructionDetail: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersInstructionDetail"  # temporary
+    )
+    prefersLanguage: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersLanguage"  # temporary
+    )
+    prefersModality: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersModality"  # temporary
+    )
+    prefersRobotInformation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersRobotInformation"  # temporary
+    )
+    prefersTextSize: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersTextSize"  # temporary
+    )
     requires: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requires"  # object property
-    requiresCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresCapability"  # object property
-    requiresEndLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresEndLocation"  # object property
-    requiresExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresExpertiseLevel"  # temporary
-    requiresLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresLocation"  # object property
-    requiresResource: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresResource"  # object property
-    requiresStartLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresStartLocation"  # object property
+    requiresCapability: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresCapability"  # object property
+    )
+    requiresEndLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresEndLocation"  # object property
+    )
+    requiresExpertiseLevel: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresExpertiseLevel"  # temporary
+    )
+    requiresLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresLocation"  # object property
+    )
+    requiresResource: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresResource"  # object property
+    )
+    requiresStartLocation: Final = (
+        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresStartLocation"  # object property
+    )
     usesDevice: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#usesDevice"  # temporary
 
 
@@ -293,16 +589,26 @@ class DUL:
     Role: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#Role"  # class
     Situation: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#Situation"  # class
     SpaceRegion: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#SpaceRegion"  # class
-    associatedWith: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#associatedWith"  # object property
+    associatedWith: Final = (
+        "http://www.loa-cnr.it/ontologies/DUL.owl#associatedWith"  # object property
+    )
     describes: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#describes"  # object property
     hasComponent: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasComponent"  # object property
-    hasConstituent: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasConstituent"  # object property
+    hasConstituent: Final = (
+        "http://www.loa-cnr.it/ontologies/DUL.owl#hasConstituent"  # object property
+    )
     hasPart: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasPart"  # object property
-    hasParticipant: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasParticipant"  # object property
+    hasParticipant: Final = (
+        "http://www.loa-cnr.it/ontologies/DUL.owl#hasParticipant"  # object property
+    )
     hasQuality: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasQuality"  # object property
     hasRegion: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasRegion"  # object property
-    hasRegionDataValue: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasRegionDataValue"  # data property
+    hasRegionDataValue: Final = (
+        "http://www.loa-cnr.it/ontologies/DUL.owl#hasRegionDataValue"  # data property
+    )
     hasSetting: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasSetting"  # object property
-    isDescribedBy: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isDescribedBy"  # object property
+    isDescribedBy: Final = (
+        "http://www.loa-cnr.it/ontologies/DUL.owl#isDescribedBy"  # object property
+    )
     isQualityOf: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isQualityOf"  # object property
     isRoleOf: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isRoleOf"  # object property

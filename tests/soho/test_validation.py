@@ -1,0 +1,73 @@
+"""SHACL validation: each broken variant of the tiny cell is reported with the rule and a fix."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import soho
+from tests.soho.conftest import DATA, MINI
+
+pytestmark = pytest.mark.needs_java
+
+BASE = (DATA / "mini_cell.ttl").read_text(encoding="utf-8")
+
+
+def _report(tmp_path: Path, cache_dir: Path, text: str) -> soho.ValidationReport:
+    path = tmp_path / "variant.ttl"
+    path.write_text(text, encoding="utf-8")
+    kb = soho.load(path, cache_dir=cache_dir)
+    kb.reason()
+    return kb.validate()
+
+
+def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> None:
+    report = mini_kb.validate()
+    assert report.conforms, report.errors
+    # its human functions have no instructions: a warning, not a violation
+    assert {v.rule for v in report.warnings} == {"HumanFunctionInstructions/SPARQL"}
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "rule", "focus"),
+    [
+        ('soho:hasProcedureName "check" ; soho:hasDuration "12.5"^^xsd:decimal .',
+         'soho:hasProcedureName "check" .', "FunctionDuration/MinCount", "f_check"),
+        ('soho:hasDuration "12.5"^^xsd:decimal', 'soho:hasDuration "12"^^xsd:long',
+         "FunctionDuration/Or", "f_check"),
+        ('soho:hasDuration "12.5"^^xsd:decimal', 'soho:hasDuration "-3.0"^^xsd:decimal',
+         "FunctionDuration/MinInclusive", "f_check"),
+        ("dul:hasConstituent :mount_h , :mount_r .", "dul:hasConstituent :mount_h .",
+         "DisjunctionBranches/MinCount", "mount"),
+        ("dul:hasConstituent :f_check .", "dul:hasConstituent :f_check , :process .",
+         "DecompositionAcyclic/SPARQL", "process"),
+        ("soho:isFirstTask :mount ;", "soho:isFirstTask :mount_h ;",
+         "PrecedenceSiblings/SPARQL", "norm1"),
+        ("soho:isFirstTask :mount ; soho:isSecondTask :check .", "soho:isFirstTask :mount .",
+         "PrecedenceTasks/MinCount", "norm1"),
+        ("soho:hasExpertiseLevel soho:expert .", ".", "WorkerExpertise/MinCount", "bob"),
+        ('soho:hasHandedness "left"', 'soho:hasHandedness "ambidextrous"',
+         "WorkerPreferences/In", "ann"),
+        ("soho:hasPositionX 1.1 ;", "", "LocationPose/MinCount", "p1"),
+        ("soho:requiresCapability :hands ;\n    soho:requiresExpertiseLevel",
+         "soho:requiresCapability :welding ;\n    soho:requiresExpertiseLevel",
+         "FunctionPerformer/MinCount", "f_check"),
+        (":f_check a soho:HumanFunction ,", ":f_check a soho:HumanFunction , soho:PickPlace ,",
+         "PickPlaceLocations/MinCount", "f_check"),
+        ('soho:hasMeasuredDuration 50.0', 'soho:hasMeasuredDuration -50.0',
+         "PerformanceRecord/MinInclusive", "rec2"),
+    ],
+)
+def test_each_defect_is_reported_with_rule_focus_and_fix(
+    tmp_path: Path, cache_dir: Path, old: str, new: str, rule: str, focus: str
+) -> None:
+    assert old in BASE
+    report = _report(tmp_path, cache_dir, BASE.replace(old, new))
+    assert not report.conforms
+    matching = [v for v in report.errors if v.rule == rule and v.focus == MINI + focus]
+    assert matching, [(v.rule, v.focus) for v in report.errors]
+    violation = matching[0]
+    assert violation.hint and violation.message
+    assert violation.file is not None and violation.file.endswith("variant.ttl")
+    assert violation.line is not None
