@@ -42,7 +42,7 @@ from soho.model import (
 from soho.query.view import GraphView, constituents, describing_norms, local_name
 from soho.reasoning.rules import agent_kind, all_agents, all_functions, expertise_rank
 from soho.triples import Term
-from soho.vocab import SOHO
+from soho.vocab import DUL, SOHO
 
 _MODALITY_CLASSES = (
     (SOHO.IndependentHRCTask, InteractionModality.INDEPENDENT),
@@ -94,9 +94,10 @@ def _goal(view: GraphView, goal: Term) -> Goal:
         for c in constituents(view, goal)
         if view.is_a(c, SOHO.ProductionMethod) and not view.is_a(c, SOHO.ProductionTask)
     )
-    workpiece = next(
+    workpiece = view.object(goal, SOHO.hasWorkpiece) or next(
         (c for c in constituents(view, goal) if view.is_a(c, SOHO.ProductionObject)), None
     )
+
     return Goal(goal, view.name(goal), view.text(goal, SOHO.hasLabel), methods, workpiece)
 
 
@@ -253,7 +254,7 @@ def _function(view: GraphView, function: Term) -> Function:
         target_provenance=None
         if target is None
         else view.provenance(function, SOHO.hasTarget, target),
-        location=view.object(function, SOHO.requiresLocation),
+        location=_own_location(view, function),
         start_location=view.object(function, SOHO.requiresStartLocation),
         end_location=view.object(function, SOHO.requiresEndLocation),
         min_expertise=_expertise(view, view.object(function, SOHO.requiresExpertiseLevel)),
@@ -261,6 +262,21 @@ def _function(view: GraphView, function: Term) -> Function:
         if procedure_id is None or not math.isfinite(procedure_id)
         else int(procedure_id),
     )
+
+
+def _own_location(view: GraphView, function: Term) -> Term | None:
+    # requiresStart/EndLocation are sub-properties of requiresLocation, so a reasoner copies them
+    # there: the function's own location is what is asserted and is neither of them.
+    ends = set(view.objects(function, SOHO.requiresStartLocation)) | set(
+        view.objects(function, SOHO.requiresEndLocation)
+    )
+    own = [
+        loc
+        for loc in view.objects(function, SOHO.requiresLocation)
+        if loc not in ends
+        and view.provenance(function, SOHO.requiresLocation, loc) is Provenance.ASSERTED
+    ]
+    return own[0] if own else None
 
 
 def _most_specific_first(view: GraphView, classes: Iterable[Term]) -> tuple[str, ...]:
@@ -338,7 +354,8 @@ def _worker(view: GraphView, worker: Term) -> WorkerProfile:
                 view.text(q, SOHO.hasQualityName) or view.name(q),
                 view.text(q, SOHO.hasQualityValue) or "",
             )
-            for q in view.objects(worker, SOHO.hasWorkerQuality)
+            for q in view.objects(worker, DUL.hasQuality)
+            if view.is_a(q, SOHO.WorkerQuality)
         )
     )
     return WorkerProfile(

@@ -186,9 +186,7 @@ class GraphView:
 def constituents(view: GraphView, node: Term) -> list[Term]:
     """Return the DUL constituents of `node` (hasConstituent, or the inverse isConstituentOf)."""
     forward = view.index.values(node, DUL.hasConstituent)
-    backward = (
-        view.index.subjects(DUL.isConstituentOf, node) if hasattr(DUL, "isConstituentOf") else []
-    )
+    backward = view.index.subjects(DUL.isConstituentOf, node)
     return sorted(set(forward) | set(backward))
 
 

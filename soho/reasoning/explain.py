@@ -117,7 +117,7 @@ def find_clashes(view: GraphView, unsatisfiable: Iterable[Term] = ()) -> list[st
             for sup in view.superclasses(t):
                 closure.setdefault(sup, t)
         reported: set[frozenset[Term]] = set()
-        for a, b in pairs:
+        for a, b in sorted(pairs):
             if a in closure and b in closure and frozenset((a, b)) not in reported:
                 reported.add(frozenset((a, b)))
                 clashes.append(

@@ -4,8 +4,7 @@ R1  an agent can perform a function when it has every capability the function re
     worker, at least the function's minimum expertise level; for typed functions, the right kind of
     agent: HumanFunction → a human, RobotFunction → a robot);
 R2  a simple task can be assigned to the agents that can perform one of its functions;
-R3  a function targets the object its simple task works on;
-R0  a robot has the capabilities of its parts (hasRobotPart is transitive).
+R3  a function targets the object its simple task works on.
 
 They run in Python over the reasoned graph (SWRL through owlready2 would need the DL reasoner's
 property-value inference and cannot express the "every capability" condition without closure).
@@ -84,17 +83,7 @@ def all_functions(view: GraphView) -> tuple[Term, ...]:
 
 
 def _capabilities(view: GraphView, agent: Term) -> set[Term]:
-    caps = set(view.objects(agent, SOHO.hasCapability))
-    # R0: capabilities of robot parts (hasRobotPart is transitive in SOHO; close it here).
-    parts, stack = set(), list(view.objects(agent, SOHO.hasRobotPart))
-    while stack:
-        part = stack.pop()
-        if part not in parts:
-            parts.add(part)
-            stack.extend(view.objects(part, SOHO.hasRobotPart))
-    for part in parts:
-        caps.update(view.objects(part, SOHO.hasCapability))
-    return caps
+    return set(view.objects(agent, SOHO.hasCapability))
 
 
 def _required_capabilities(view: GraphView, function: Term) -> set[Term]:
@@ -125,10 +114,6 @@ def run_rules(view: GraphView) -> RuleResult:
     kinds = {a: agent_kind(view, a) for a in agents}
     capabilities = {a: _capabilities(view, a) for a in agents}
     levels = {a: expertise_rank(view, view.object(a, SOHO.hasExpertiseLevel)) for a in agents}
-
-    for agent in agents:
-        for cap in sorted(capabilities[agent] - set(view.objects(agent, SOHO.hasCapability))):
-            triples.append((agent, SOHO.hasCapability, cap))
 
     for function in functions:
         required = _required_capabilities(view, function)

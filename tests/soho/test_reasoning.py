@@ -70,8 +70,8 @@ def test_inconsistency_names_the_clashing_individual(tmp_path: Path, cache_dir: 
     with pytest.raises(soho.InconsistentOntologyError) as caught:
         kb.reason()
     message = str(caught.value)
-    assert "robot is a Human (as a WorkOperator) and a Cobot" in message
-    assert "Human and Cobot are disjoint" in message
+    assert "robot is a Cobot and a Human (as a WorkOperator)" in message
+    assert "Cobot and Human are disjoint" in message
 
 
 def test_inconsistency_is_cached_too(tmp_path: Path, cache_dir: Path,
