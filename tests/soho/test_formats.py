@@ -91,8 +91,11 @@ def test_undeclared_xml_prefix_is_named(tmp_path: Path) -> None:
         ("name,duration\nmount,25\n", "unknown format"),
         (b"<?xml version='1.0'?><html><body/></html>", "root element is <html>"),
         ('{"@id": "x", broken', "broken JSON"),
-        (b"<?xml version='1.0'?>\n<rdf:RDF xmlns:rdf='http://www.w3.org/1999/02/22-rdf-syntax-ns#'>"
-         b"\xff\xfe</rdf:RDF>", "not valid UTF-8"),
+        (
+            b"<?xml version='1.0'?>\n<rdf:RDF xmlns:rdf='http://www.w3.org/1999/02/22-rdf-syntax-ns#'>"
+            b"\xff\xfe</rdf:RDF>",
+            "not valid UTF-8",
+        ),
     ],
 )
 def test_unreadable_inputs_are_explained(tmp_path: Path, content: bytes | str, phrase: str) -> None:
@@ -111,5 +114,6 @@ def test_missing_file(tmp_path: Path) -> None:
 
 def test_huge_literal_is_refused(tmp_path: Path) -> None:
     huge = "x" * 1_000_001
-    error = _error(tmp_path, f'@prefix ex: <http://example.org/> .\nex:a ex:p "{huge}" .\n', "h.ttl")
+    text = f'@prefix ex: <http://example.org/> .\nex:a ex:p "{huge}" .\n'
+    error = _error(tmp_path, text, "h.ttl")
     assert "characters long" in str(error)

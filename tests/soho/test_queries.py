@@ -78,5 +78,6 @@ def test_records_and_preferences_are_written_and_read_back(
     with pytest.raises(soho.QueryError, match="no worker"):
         kb.add_performance_record(worker=MINI + "robot", function=MINI + "f_check", duration_s=1)
     with pytest.raises(soho.QueryError, match="finite"):
-        kb.add_performance_record(worker=MINI + "bob", function=MINI + "f_check",
-                                  duration_s=float("nan"))
+        kb.add_performance_record(
+            worker=MINI + "bob", function=MINI + "f_check", duration_s=float("nan")
+        )

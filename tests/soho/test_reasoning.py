@@ -42,10 +42,16 @@ def test_simple_tasks_are_assignable_and_functions_get_targets(mini_kb: soho.Kno
 
 def test_inferred_facts_are_in_their_own_graph(mini_kb: soho.KnowledgeBase) -> None:
     view = mini_kb.view()
-    assert view.provenance(MINI + "f_mount_r", soho.vocab.SOHO.canBePerformedBy,
-                           MINI + "robot") is Provenance.INFERRED
-    assert view.provenance(MINI + "ann", soho.vocab.SOHO.hasExpertiseLevel,
-                           soho.vocab.SOHO.NS + "novice") is Provenance.ASSERTED
+    assert (
+        view.provenance(MINI + "f_mount_r", soho.vocab.SOHO.canBePerformedBy, MINI + "robot")
+        is Provenance.INFERRED
+    )
+    assert (
+        view.provenance(
+            MINI + "ann", soho.vocab.SOHO.hasExpertiseLevel, soho.vocab.SOHO.NS + "novice"
+        )
+        is Provenance.ASSERTED
+    )
 
 
 def test_unchanged_ontology_does_not_start_java_again(
@@ -58,8 +64,10 @@ def test_unchanged_ontology_does_not_start_java_again(
     kb = soho.load(DATA / "mini_cell.ttl", cache_dir=cache_dir)
     outcome = kb.reason()
     assert outcome.info.cached
-    assert kb.knowledge().agent(MINI + "robot").functions == mini_kb.knowledge().agent(
-        MINI + "robot").functions
+    assert (
+        kb.knowledge().agent(MINI + "robot").functions
+        == mini_kb.knowledge().agent(MINI + "robot").functions
+    )
 
 
 def test_inconsistency_names_the_clashing_individual(tmp_path: Path, cache_dir: Path) -> None:
@@ -74,8 +82,9 @@ def test_inconsistency_names_the_clashing_individual(tmp_path: Path, cache_dir: 
     assert "Cobot and Human are disjoint" in message
 
 
-def test_inconsistency_is_cached_too(tmp_path: Path, cache_dir: Path,
-                                     monkeypatch: pytest.MonkeyPatch) -> None:
+def test_inconsistency_is_cached_too(
+    tmp_path: Path, cache_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     text = (DATA / "mini_cell.ttl").read_text(encoding="utf-8")
     broken = tmp_path / "clash2.ttl"
     broken.write_text(text + "\n:ann a soho:Cobot .\n", encoding="utf-8")

@@ -25,7 +25,9 @@ def test_catalog_resolves_imports(tmp_path: Path) -> None:
     (tmp_path / "catalog-v001.xml").write_text(
         '<?xml version="1.0"?><catalog prefer="public" '
         'xmlns="urn:oasis:names:tc:entity:xmlns:xml:catalog">'
-        '<uri name="http://example.org/base" uri="base.ttl"/></catalog>', encoding="utf-8")
+        '<uri name="http://example.org/base" uri="base.ttl"/></catalog>',
+        encoding="utf-8",
+    )
     sources = read_sources([top])
     assert [s.role for s in sources.sources] == [SourceRole.GIVEN, SourceRole.IMPORTED]
     assert not [d for d in sources.diagnostics if d.code == "import-unresolved"]
