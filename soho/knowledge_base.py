@@ -51,7 +51,6 @@ from soho.triples import (
     LiteralValue,
     TripleIndex,
     build_index,
-    iter_world_quads,
     to_rdflib_literal,
 )
 from soho.validation.validate import ValidationReport, validate_graph
@@ -364,9 +363,7 @@ class KnowledgeBase:
             ]
             if accuracy is not None:
                 triples.append((record, SOHO.hasAccuracy, _decimal(accuracy)))
-            _append_graph(self.world, RECORDS_GRAPH, triples)
-            self._invalidate()
-            self._save()
+            self._write_records(triples)
             return record
 
     def set_preferences(self, worker: Iri, preferences: Preferences) -> None:
@@ -393,15 +390,9 @@ class KnowledgeBase:
                 (worker, SOHO.prefersModality, LiteralValue(m, m, None, None))
                 for m in preferences.modalities
             ]
-            _remove_from_graph(
-                self.world,
-                RECORDS_GRAPH,
-                worker,
-                {p for p, _ in single.items()} | {SOHO.usesDevice, SOHO.prefersModality},
+            self._write_records(
+                triples, replacing=(worker, {*single, SOHO.usesDevice, SOHO.prefersModality})
             )
-            _append_graph(self.world, RECORDS_GRAPH, triples)
-            self._invalidate()
-            self._save()
 
     def set_expertise(self, worker: Iri, level: Expertise) -> None:
         """Record a new expertise level for a worker; the capability rules are re-applied."""
@@ -415,12 +406,38 @@ class KnowledgeBase:
             ]
             if not individuals:
                 raise QueryError(f"the TBox has no ExpertiseLevel individual {level.value!r}")
-            _remove_from_graph(self.world, RECORDS_GRAPH, worker, {SOHO.hasExpertiseLevel})
-            _append_graph(
-                self.world, RECORDS_GRAPH, [(worker, SOHO.hasExpertiseLevel, individuals[0])]
+            self._write_records(
+                [(worker, SOHO.hasExpertiseLevel, individuals[0])],
+                replacing=(worker, {SOHO.hasExpertiseLevel}),
             )
-            self._apply_rules()
+            self._apply_rules()  # the minimum-expertise rule depends on the level
             self._save()
+
+    def _write_records(
+        self,
+        triples: Sequence[tuple[str, str, str | LiteralValue]],
+        *,
+        replacing: tuple[str, set[str]] | None = None,
+    ) -> None:
+        """Write run-time triples to the world and to the live index, committed when stored."""
+        graph = normalise_graph(RECORDS_GRAPH)
+        if replacing is not None:
+            subject, props = replacing
+            _delete_values(self.world, RECORDS_GRAPH, subject, props)
+            if self._index is not None:
+                for prop in props:
+                    # run-time values override the files' for these properties
+                    self._index.objects.get(subject, {}).pop(prop, None)
+                    self._index.literals.get(subject, {}).pop(prop, None)
+        _write_triples(self.world, RECORDS_GRAPH, triples)
+        if self._index is not None:
+            for s, p, o in triples:
+                if isinstance(o, LiteralValue):
+                    self._index.add_literal(s, p, o, graph)
+                else:
+                    self._index.add_object(s, p, o, graph)
+        self._knowledge = None
+        self._save()
 
     def _require_worker(self, worker: Iri) -> None:
         if worker not in {w.iri for w in self.knowledge().workers}:
@@ -486,26 +503,31 @@ def _replace_graph(world: Any, graph_iri: str, triples: Sequence[tuple[str, str,
     ontology.load(fileobj=io.BytesIO(lines.encode("utf-8")), format="ntriples", reload=True)
 
 
-def _append_graph(world: Any, graph_iri: str, triples: Sequence[tuple[str, str, Any]]) -> None:
-    existing = [
-        (s, p, o)
-        for g, s, p, o in _graph_quads(world)
-        if normalise_graph(g) == normalise_graph(graph_iri)
-    ]
-    _replace_graph(world, graph_iri, [*existing, *triples])
+def _write_triples(
+    world: Any, graph_iri: str, triples: Sequence[tuple[str, str, str | LiteralValue]]
+) -> None:
+    """Add triples to one graph of the world through owlready2's quadstore API (O(1) each)."""
+    ontology = world.get_ontology(graph_iri)
+    for s, p, o in triples:
+        subject, predicate = world._abbreviate(s), world._abbreviate(p)
+        if isinstance(o, LiteralValue):
+            if o.language:
+                datatype: int | str = f"@{o.language}"
+            else:
+                datatype = world._abbreviate(o.datatype or f"{XSD}string")
+            value = o.value if isinstance(o.value, int | float) else o.lexical
+            ontology._add_data_triple_spod(subject, predicate, value, datatype)
+        else:
+            ontology._add_obj_triple_spo(subject, predicate, world._abbreviate(o))
 
 
-def _remove_from_graph(world: Any, graph_iri: str, subject: str, props: set[str]) -> None:
-    kept = [
-        (s, p, o)
-        for g, s, p, o in _graph_quads(world)
-        if normalise_graph(g) == normalise_graph(graph_iri) and not (s == subject and p in props)
-    ]
-    _replace_graph(world, graph_iri, kept)
-
-
-def _graph_quads(world: Any) -> list[tuple[str, str, str, Any]]:
-    return list(iter_world_quads(world))
+def _delete_values(world: Any, graph_iri: str, subject: str, props: set[str]) -> None:
+    ontology = world.get_ontology(graph_iri)
+    s = world._abbreviate(subject)
+    for prop in props:
+        p = world._abbreviate(prop)
+        ontology._del_obj_triple_spo(s, p, None)
+        ontology._del_data_triple_spod(s, p, None, None)
 
 
 def index_to_graph(index: TripleIndex, *, include_inferred: bool = True) -> rdflib.Graph:

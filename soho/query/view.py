@@ -44,7 +44,8 @@ class GraphView:
     def __init__(self, index: TripleIndex) -> None:
         self.index = index
         self._super: dict[tuple[Term, bool], frozenset[Term]] = {}
-        self._instances: dict[Term, tuple[Term, ...]] = {}
+        self._all_types: dict[tuple[Term, bool], frozenset[Term]] = {}
+        self._instances: dict[Term, tuple[Term, ...]] | None = None
 
     # --- classes -------------------------------------------------------------------------
     def superclasses(self, cls: Term, *, asserted_only: bool = False) -> frozenset[Term]:
@@ -91,10 +92,15 @@ class GraphView:
 
     def all_types(self, individual: Term, *, asserted_only: bool = False) -> frozenset[Term]:
         """Return every class `individual` belongs to, through the subclass closure."""
-        result: set[Term] = set()
-        for t in self.types(individual, asserted_only=asserted_only):
-            result |= self.superclasses(t, asserted_only=asserted_only)
-        return frozenset(result)
+        key = (individual, asserted_only)
+        cached = self._all_types.get(key)
+        if cached is None:
+            result: set[Term] = set()
+            for t in self.types(individual, asserted_only=asserted_only):
+                result |= self.superclasses(t, asserted_only=asserted_only)
+            cached = frozenset(result)
+            self._all_types[key] = cached
+        return cached
 
     def is_a(self, individual: Term, cls: Term, *, asserted_only: bool = False) -> bool:
         """Return whether `individual` is an instance of `cls`."""
@@ -115,15 +121,17 @@ class GraphView:
 
     def instances(self, cls: Term) -> tuple[Term, ...]:
         """Return the named individuals of `cls` (through the closure), sorted by IRI."""
-        cached = self._instances.get(cls)
-        if cached is None:
-            cached = tuple(
-                i
-                for i in self._typed_individuals
-                if i not in self._class_terms and self.is_a(i, cls)
-            )
-            self._instances[cls] = cached
-        return cached
+        if self._instances is None:
+            # One pass over the individuals builds class → members for every class at once.
+            members: dict[Term, list[Term]] = {}
+            classes = self._class_terms
+            for individual in self._typed_individuals:
+                if individual in classes:
+                    continue
+                for type_ in self.all_types(individual):
+                    members.setdefault(type_, []).append(individual)
+            self._instances = {c: tuple(m) for c, m in members.items()}
+        return self._instances.get(cls, ())
 
     def instances_of_any(self, classes: Iterable[Term]) -> tuple[Term, ...]:
         """Return the individuals of any of `classes`, sorted and deduplicated."""
