@@ -15,6 +15,8 @@ from tests.conftest import ONTOLOGIES
 SOHO = rdflib.Namespace("http://pst.istc.cnr.it/ontologies/2019/01/soho#")
 DUL = rdflib.Namespace("http://www.loa-cnr.it/ontologies/DUL.owl#")
 LUS = rdflib.Namespace("https://soho-cell.org/ontologies/lus_cell#")
+# A plain namespace: rdflib's closed XSD namespace warns when pytest inspects module globals.
+XSD = rdflib.Namespace("http://www.w3.org/2001/XMLSchema#")
 TBOX_IRI = "https://soho-cell.org/ontologies/soho"
 CELL_IRI = "https://soho-cell.org/ontologies/lus_cell"
 TBOX = ONTOLOGIES / "soho.owl"
@@ -56,6 +58,18 @@ def rows(graph: rdflib.Graph, query: str) -> list[tuple[rdflib.term.Node, ...]]:
     """Return the rows of a SPARQL query with the soho/DUL/lus prefixes bound."""
     result = graph.query(query, initNs={"soho": SOHO, "dul": DUL, "lus": LUS})
     return [tuple(row) for row in result]  # type: ignore[arg-type]
+
+
+def lit(node: object) -> rdflib.Literal:
+    """Return `node` as a literal, failing the test when it is not one."""
+    assert isinstance(node, rdflib.Literal), node
+    return node
+
+
+def iri(node: object) -> rdflib.URIRef:
+    """Return `node` as an IRI, failing the test when it is not one."""
+    assert isinstance(node, rdflib.URIRef), node
+    return node
 
 
 def local_names(nodes: Iterable[rdflib.term.Node]) -> set[str]:

@@ -16,6 +16,7 @@ from tests.ontologies.conftest import (
     TBOX,
     TBOX_IRI,
     is_consistent,
+    lit,
     load_world,
     needs_java,
     parse,
@@ -30,7 +31,7 @@ def tbox() -> rdflib.Graph:
     return parse(TBOX)
 
 
-def superclasses(graph: rdflib.Graph, cls: rdflib.URIRef) -> set[rdflib.term.Node]:
+def superclasses(graph: rdflib.Graph, cls: rdflib.URIRef) -> set[rdflib.term.Node | None]:
     return set(graph.transitive_objects(cls, RDFS.subClassOf)) - {cls}
 
 
@@ -150,7 +151,7 @@ def test_the_three_expertise_levels(tbox: rdflib.Graph) -> None:
                     soho:hasExpertiseRank ?rank ; soho:hasUncertaintyIndex ?omega }""",
     )
     found = {
-        str(level).rsplit("#", 1)[1]: (rank.toPython(), omega.toPython())
+        str(level).rsplit("#", 1)[1]: (lit(rank).toPython(), lit(omega).toPython())
         for level, rank, omega in levels
     }
     assert found == {
