@@ -23,8 +23,10 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-DEFAULTS = [REPO / "ontologies" / "lus_cell.owl",
-            REPO.parent / "shared" / "reference" / "soho" / "soho_cembre_v0.6.owl"]
+DEFAULTS = [
+    REPO / "ontologies" / "lus_cell.owl",
+    REPO.parent / "shared" / "reference" / "soho" / "soho_cembre_v0.6.owl",
+]
 CHILD = """
 import sys, time
 t0 = time.perf_counter()
@@ -39,8 +41,13 @@ print(time.perf_counter() - t0, len(k.functions), k.reasoner.cached)
 def _child(path: Path, cache: Path) -> tuple[float, float, bool]:
     env = dict(os.environ, PYTHONPATH=str(REPO))
     start = time.perf_counter()
-    out = subprocess.run([sys.executable, "-c", CHILD, str(path), str(cache)], env=env,
-                         capture_output=True, text=True, check=True).stdout.split()
+    out = subprocess.run(
+        [sys.executable, "-c", CHILD, str(path), str(cache)],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
     wall = time.perf_counter() - start
     return wall, float(out[0]), out[2] == "True"
 
@@ -58,10 +65,14 @@ def bench(path: Path, repeats: int) -> None:
         _child(path, Path(cache))
         hits = [_child(path, Path(cache)) for _ in range(repeats)]
     assert all(cached for _, _, cached in hits)
-    print(f"  cold, cache empty (new process, Java):  {statistics.median(cold):7.3f} s wall "
-          f"({statistics.median(cold_inner):.3f} s in load+reason+query)")
-    print(f"  cold, cache hit (new process, no Java): {statistics.median(w for w, _, _ in hits):7.3f}"
-          f" s wall ({statistics.median(i for _, i, _ in hits):.3f} s in load+reason+query)")
+    print(
+        f"  cold, cache empty (new process, Java):  {statistics.median(cold):7.3f} s wall "
+        f"({statistics.median(cold_inner):.3f} s in load+reason+query)"
+    )
+    print(
+        f"  cold, cache hit (new process, no Java): {statistics.median(w for w, _, _ in hits):7.3f}"
+        f" s wall ({statistics.median(i for _, i, _ in hits):.3f} s in load+reason+query)"
+    )
 
     sys.path.insert(0, str(REPO))
     import soho
@@ -85,15 +96,22 @@ def bench(path: Path, repeats: int) -> None:
             start = time.perf_counter()
             kb.knowledge().worker(worker.iri).statistics_for(function)
             lookups.append(time.perf_counter() - start)
-        print(f"  write one performance record:           {statistics.median(writes) * 1e3:7.2f} ms")
-        print(f"  warm extraction after a write:          {statistics.median(extraction) * 1e3:7.2f} ms"
-              f" ({len(knowledge.functions)} functions, {len(knowledge.tasks)} tasks)")
-        print(f"  warm typed lookup:                      {statistics.median(lookups) * 1e6:7.2f} µs")
+        write_ms = statistics.median(writes) * 1e3
+        print(f"  write one performance record:           {write_ms:7.2f} ms")
+        print(
+            f"  warm extraction after a write:          {statistics.median(extraction) * 1e3:7.2f} ms"
+            f" ({len(knowledge.functions)} functions, {len(knowledge.tasks)} tasks)"
+        )
+        print(
+            f"  warm typed lookup:                      {statistics.median(lookups) * 1e6:7.2f} µs"
+        )
         kb.close()
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter
+    )
     parser.add_argument("files", nargs="*", type=Path, default=DEFAULTS)
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()

@@ -41,7 +41,8 @@ def test_robot_functions_come_only_from_its_capabilities(lus: soho.KnowledgeBase
     source = rdflib.Graph().parse(ONTOLOGIES / "lus_cell.owl", format="xml")
     robot = rdflib.URIRef(LUS + "ur10e")
     asserted = set(source.subjects(rdflib.URIRef(SOHO.canBePerformedBy), robot)) | set(
-        source.objects(robot, rdflib.URIRef(SOHO.canPerform)))
+        source.objects(robot, rdflib.URIRef(SOHO.canPerform))
+    )
     assert not asserted, "the case study must not assert the robot's functions"
     agent = lus.knowledge().agent(LUS + "ur10e")
     assert agent.kind is AgentKind.ROBOT
@@ -76,8 +77,11 @@ def test_every_human_function_has_instructions_and_locations_have_poses(
     lus: soho.KnowledgeBase,
 ) -> None:
     knowledge = lus.knowledge()
-    human = [f for f in knowledge.functions.values()
-             if any(p.kind is AgentKind.HUMAN for p in f.performers)]
+    human = [
+        f
+        for f in knowledge.functions.values()
+        if any(p.kind is AgentKind.HUMAN for p in f.performers)
+    ]
     for function in human:
         instruction = knowledge.instructions_for(function.iri)
         assert instruction is not None and instruction.plain and instruction.extended
