@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, event, given, settings
 
 from planner.temporal import (
     Controllability,
@@ -148,6 +148,7 @@ def test_a_long_chain_is_processed_without_recursion_limits() -> None:
 @given(specs())
 def test_dc_agrees_with_the_brute_force_game(spec: Spec) -> None:
     expected = dynamically_controllable(spec)
+    event(f"dynamically controllable: {expected}")
     result = check_dynamic_controllability(network_of(spec))
     assert result.controllable == expected, (spec, result.explanation)
     if not expected:
