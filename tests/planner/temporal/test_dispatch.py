@@ -21,7 +21,9 @@ from tests.planner.temporal.brute_force import Spec
 from tests.planner.temporal.strategies import network_of, specs
 
 
-def run(net: TemporalNetwork, rng: random.Random, *, step: float, eagerness: float) -> dict:
+def run(
+    net: TemporalNetwork, rng: random.Random, *, step: float, eagerness: float, until: float = 100
+) -> dict:
     """Execute `net` on a clock of `step`; nature draws durations, the executive picks at random.
 
     The executive executes a random enabled point with probability `eagerness` at each instant,
@@ -36,7 +38,7 @@ def run(net: TemporalNetwork, rng: random.Random, *, step: float, eagerness: flo
         durations[link.target] = min(max(round(raw / step) * step, link.lower), link.upper)
     now = 0.0
     while not dispatcher.finished:
-        assert now <= 100, f"stuck: {dict(dispatcher.executed)}"
+        assert now <= until, f"stuck: {dict(dispatcher.executed)}"
         for end in dispatcher.awaited():
             link = net.contingent_ending_at(end)
             assert link is not None
