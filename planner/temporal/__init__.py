@@ -3,6 +3,11 @@
 A plan's time points and constraints form an STNU (`TemporalNetwork`): requirement constraints
 the planner must meet and contingent links whose durations the person (nature) chooses. The
 checks say which guarantee a plan has, strongest first: strong, dynamic, pseudo, none.
+
+Semantics of dynamic controllability are Morris's: an execution strategy may react to a
+contingent end at the very instant it is observed (a robot may start exactly when the person's
+task ends). Contingent lower bounds of 0 are accepted; the brute-force cross-check covers lower
+bounds >= 1, where one instant holds a single observe-then-react round.
 """
 
 from planner.temporal.dispatch import Dispatcher

@@ -151,5 +151,9 @@ def test_dc_agrees_with_the_brute_force_game(spec: Spec) -> None:
     event(f"dynamically controllable: {expected}")
     result = check_dynamic_controllability(network_of(spec))
     assert result.controllable == expected, (spec, result.explanation)
-    if not expected:
-        assert sum(edge.weight for edge in result.witness) < 0
+    if not expected:  # the witness is a closed walk of negative length
+        witness = result.witness
+        assert sum(edge.weight for edge in witness) < 0
+        assert all(
+            a.target == b.source for a, b in zip(witness, witness[1:] + witness[:1], strict=True)
+        )
