@@ -98,8 +98,9 @@ def bench(path: Path, repeats: int) -> None:
             lookups.append(time.perf_counter() - start)
         write_ms = statistics.median(writes) * 1e3
         print(f"  write one performance record:           {write_ms:7.2f} ms")
+        extract_ms = statistics.median(extraction) * 1e3
         print(
-            f"  warm extraction after a write:          {statistics.median(extraction) * 1e3:7.2f} ms"
+            f"  warm extraction after a write:          {extract_ms:7.2f} ms"
             f" ({len(knowledge.functions)} functions, {len(knowledge.tasks)} tasks)"
         )
         print(
