@@ -6,12 +6,14 @@ format is detected from the bytes, never from the file name, because users renam
 
 from __future__ import annotations
 
+import hashlib
 import io
 import json
 import re
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
+from typing import Any
 from xml.etree import ElementTree
 
 import rdflib
@@ -63,22 +65,61 @@ _TURTLE_START = re.compile(r"^\s*(?:@prefix|@base|PREFIX\b|BASE\b|<|[A-Za-z][\w.
 
 @dataclass(frozen=True, slots=True)
 class ParsedFile:
-    """A parsed ontology file."""
+    """An ontology file read and checked for syntax, ready to be loaded into a world."""
 
     path: Path
     format: OntologyFormat
-    graph: rdflib.Graph
+    data: bytes  # what owlready2 parses: the file itself, or N-Triples converted by rdflib
+    data_format: str  # owlready2's name for `data`'s syntax: rdfxml | owlxml | ntriples
     text: str  # decoded content, for line lookups
+    sha256: str
 
 
 def read_ontology_file(path: Path) -> ParsedFile:
-    """Read, detect and parse one file; raise InputError naming the file, line and the fix."""
+    """Read, detect and syntax-check one file; raise InputError naming the file, line and fix."""
     data = _read_bytes(path)
     text = _decode(data, path)
     detected = detect_format(text, path)
-    graph = _parse(text, data, detected, path)
+    digest = hashlib.sha256(data).hexdigest()
+    if detected in (OntologyFormat.RDF_XML, OntologyFormat.OWL_XML):
+        _check_well_formed_xml(data, path)
+        if len(text) > MAX_LITERAL_CHARS:
+            _check_xml_text_lengths(data, path)
+        owl_format = "rdfxml" if detected is OntologyFormat.RDF_XML else "owlxml"
+        return ParsedFile(path, detected, data, owl_format, text, digest)
+    if detected is OntologyFormat.N_TRIPLES and len(text) <= MAX_LITERAL_CHARS:
+        return ParsedFile(path, detected, text.encode("utf-8"), "ntriples", text, digest)
+    graph = _parse_with_rdflib(text, detected, path)
     _check_literals(graph, path, text)
-    return ParsedFile(path=path, format=detected, graph=graph, text=text)
+    ntriples = graph.serialize(format="nt", encoding="utf-8")
+    return ParsedFile(path, detected, ntriples, "ntriples", text, digest)
+
+
+def load_into_world(parsed: ParsedFile, world: Any, graph_iri: str) -> None:
+    """Load a checked file into `world` as graph `graph_iri`, following no import.
+
+    owlready2's parsers are several times faster than rdflib's; when one rejects a file, rdflib
+    re-parses it to name the line and the problem.
+    """
+    ontology = world.get_ontology(graph_iri)
+    try:
+        ontology.graph.parse(
+            io.BytesIO(parsed.data),
+            format=parsed.data_format,
+            default_base=parsed.path.resolve().as_uri(),
+        )
+    except Exception as error:  # owlready2 raises assorted types for malformed content
+        if parsed.format is OntologyFormat.RDF_XML:
+            _parse_with_rdflib(parsed.text, parsed.format, parsed.path)
+        raise InputError(
+            f"{parsed.format.value} content error: {_clean_message(error)}",
+            path=parsed.path,
+            hint="open the file in Protégé to see the offending element or axiom",
+        ) from error
+    # The parser renames the graph after the ontology IRI the file declares; SHAREWORK files all
+    # declare the same one, so graphs stay named by file.
+    world.graph.execute("UPDATE ontologies SET iri=? WHERE c=?", (graph_iri, ontology.graph.c))
+    ontology.loaded = True
 
 
 def _read_bytes(path: Path) -> bytes:
@@ -216,11 +257,7 @@ def _xml_root_tag(text: str) -> tuple[str, str | None] | None:
     return name, ns.group(1) if ns else None
 
 
-def _parse(text: str, data: bytes, detected: OntologyFormat, path: Path) -> rdflib.Graph:
-    if detected in (OntologyFormat.RDF_XML, OntologyFormat.OWL_XML):
-        _check_well_formed_xml(data, path)
-    if detected is OntologyFormat.OWL_XML:
-        return _parse_owl_xml(data, path)
+def _parse_with_rdflib(text: str, detected: OntologyFormat, path: Path) -> rdflib.Graph:
     if detected is OntologyFormat.JSON_LD:
         try:
             json.loads(text)
@@ -273,29 +310,6 @@ def _check_well_formed_xml(data: bytes, path: Path) -> None:
         ) from error
 
 
-def _parse_owl_xml(data: bytes, path: Path) -> rdflib.Graph:
-    # rdflib has no OWL/XML parser; owlready2 has one. Parse into a scratch world and copy out.
-    import owlready2
-
-    from soho.triples import world_to_graph
-
-    world = owlready2.World()
-    try:
-        ontology = world.get_ontology(path.resolve().as_uri())
-        for iri in re.findall(rb"<Import>\s*([^<\s]+)\s*</Import>", data):
-            world.get_ontology(iri.decode()).loaded = True  # never fetched from the network
-        ontology.load(fileobj=io.BytesIO(data), format="owlxml")
-        return world_to_graph(world)
-    except Exception as error:
-        raise InputError(
-            f"OWL/XML content error: {_clean_message(error)}",
-            path=path,
-            hint="open the file in Protégé to see the offending axiom",
-        ) from error
-    finally:
-        world.close()
-
-
 def _line_of(error: BaseException) -> int | None:
     getter = getattr(error, "getLineNumber", None)
     if callable(getter):
@@ -310,6 +324,21 @@ def _line_of(error: BaseException) -> int | None:
 def _clean_message(error: BaseException) -> str:
     message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
     return re.sub(r"^file://\S+?:\d+:\d+:\s*", "", message)[:300]
+
+
+def _check_xml_text_lengths(data: bytes, path: Path) -> None:
+    # A big file may hold a huge literal; find it in the XML before a parser swallows it.
+    for _, element in ElementTree.iterparse(io.BytesIO(data), events=("end",)):
+        if element.text and len(element.text) > MAX_LITERAL_CHARS:
+            about = next((v for k, v in element.attrib.items() if k.endswith("about")), "")
+            raise InputError(
+                f"the text of <{element.tag.rsplit('}', 1)[-1]}> is {len(element.text):,} "
+                f"characters long (limit {MAX_LITERAL_CHARS:,})",
+                path=path,
+                hint="a literal that large is a pasted file or a generator bug; remove it"
+                + (f" (near {about})" if about else ""),
+            )
+        element.clear()
 
 
 def _check_literals(graph: rdflib.Graph, path: Path, text: str) -> None:

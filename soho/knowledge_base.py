@@ -46,12 +46,16 @@ from soho.reasoning.cache import CachedReasoning, ReasoningCache
 from soho.reasoning.explain import find_clashes
 from soho.reasoning.java import JavaRuntime
 from soho.reasoning.rules import run_rules
-from soho.sources import SourceSet
+from soho.sources import SourceSet, read_sources
 from soho.triples import (
     LiteralValue,
     TripleIndex,
     build_index,
+    delete_values,
+    iter_world_quads,
+    ntriples_term,
     to_rdflib_literal,
+    write_triples,
 )
 from soho.validation.validate import ValidationReport, validate_graph
 from soho.vocab import SOHO
@@ -114,20 +118,29 @@ class KnowledgeBase:
 
     # --- construction --------------------------------------------------------------------
     @classmethod
-    def from_sources(
-        cls, sources: SourceSet, *, store: Path | None = None, cache: ReasoningCache | None = None
+    def create(
+        cls,
+        paths: Sequence[Path],
+        *,
+        catalog: Path | None = None,
+        abox_only: bool = False,
+        store: Path | None = None,
+        cache: ReasoningCache | None = None,
     ) -> KnowledgeBase:
-        """Create the world (in memory, or the SQLite `store`) and load every source into it."""
+        """Create the world (in memory, or the SQLite `store`) and load the files into it."""
         import owlready2
 
         world = owlready2.World(filename=str(store)) if store else owlready2.World()
-        keep = {normalise_graph(RECORDS_GRAPH)}
-        for ontology in list(world.ontologies.values()):
-            if normalise_graph(ontology.base_iri) not in keep:
-                ontology.destroy()  # a store is rebuilt from today's files; records survive
-        for source in sources.sources:
-            _load_graph(world, source.graph_iri, _without_header(source.graph))
-        world.get_ontology(RECORDS_GRAPH)
+        try:
+            keep = {normalise_graph(RECORDS_GRAPH)}
+            for ontology in list(world.ontologies.values()):
+                if normalise_graph(ontology.base_iri) not in keep:
+                    ontology.destroy()  # a store is rebuilt from today's files; records survive
+            sources = read_sources(paths, world, catalog=catalog, abox_only=abox_only)
+            world.get_ontology(RECORDS_GRAPH)
+        except BaseException:
+            world.close()
+            raise
         kb = cls(world, sources, cache=cache, store=store)
         kb._save()
         return kb
@@ -201,12 +214,22 @@ class KnowledgeBase:
             self._save()
             return ReasoningOutcome(self._reasoner, len(cached.triples), rules.count, tuple(notes))
 
-    def _source_ntriples(self) -> bytes:
-        graph = rdflib.Graph()
-        for source in self.sources.sources:
-            for triple in _without_header(source.graph):
-                graph.add(triple)
-        return graph.serialize(format="nt", encoding="utf-8")
+    def _source_triples(self) -> list[tuple[str, str, str | LiteralValue]]:
+        graphs = self.sources.graph_iris
+        return [
+            (s, p, o)
+            for graph, s, p, o in iter_world_quads(self.world)
+            if normalise_graph(graph) in graphs and p not in _HEADER_PREDICATES
+        ]
+
+    def _source_ntriples(self, *, without_individuals: bool = False) -> bytes:
+        triples = self._source_triples()
+        if without_individuals:
+            individuals = {s for s, p, o in triples if p == RDF_TYPE and o == OWL_NAMED_INDIVIDUAL}
+            triples = [t for t in triples if t[0] not in individuals]
+        return "".join(
+            f"{ntriples_term(s)} {ntriples_term(p)} {ntriples_term(o)} .\n" for s, p, o in triples
+        ).encode("utf-8")
 
     def _run_reasoner(self, preference: str, timeout_s: float) -> CachedReasoning:
         name, java = dl.choose_reasoner(preference)
@@ -236,30 +259,13 @@ class KnowledgeBase:
     def _unsatisfiable(self, java: JavaRuntime) -> tuple[str, ...]:
         # With the individuals removed the TBox alone is consistent; HermiT then names the
         # unsatisfiable classes, and individuals typed with them are the culprits.
-        tbox = rdflib.Graph()
-        individuals = {
-            s
-            for s, _, o in self._union_graph().triples(
-                (None, rdflib.RDF.type, rdflib.OWL.NamedIndividual)
-            )
-        }
-        for triple in self._union_graph():
-            if triple[0] not in individuals:
-                tbox.add(triple)
         try:
             result = dl.run_hermit(
-                tbox.serialize(format="nt", encoding="utf-8"), java, timeout_s=30
+                self._source_ntriples(without_individuals=True), java, timeout_s=30
             )
         except (dl.ReasonerInconsistencyError, ReasonerError):
             return ()
         return result.unsatisfiable_classes
-
-    def _union_graph(self) -> rdflib.Graph:
-        graph = rdflib.Graph()
-        for source in self.sources.sources:
-            for triple in _without_header(source.graph):
-                graph.add(triple)
-        return graph
 
     def _asserted_index(self) -> TripleIndex:
         index = build_index(self.world)
@@ -423,13 +429,13 @@ class KnowledgeBase:
         graph = normalise_graph(RECORDS_GRAPH)
         if replacing is not None:
             subject, props = replacing
-            _delete_values(self.world, RECORDS_GRAPH, subject, props)
+            delete_values(self.world, RECORDS_GRAPH, subject, props)
             if self._index is not None:
                 for prop in props:
                     # run-time values override the files' for these properties
                     self._index.objects.get(subject, {}).pop(prop, None)
                     self._index.literals.get(subject, {}).pop(prop, None)
-        _write_triples(self.world, RECORDS_GRAPH, triples)
+        write_triples(self.world, RECORDS_GRAPH, triples)
         if self._index is not None:
             for s, p, o in triples:
                 if isinstance(o, LiteralValue):
@@ -462,72 +468,16 @@ def _decimal(value: float) -> LiteralValue:
     return LiteralValue(float(value), text, f"{XSD}decimal", None)
 
 
-def _without_header(graph: rdflib.Graph) -> rdflib.Graph:
-    """Return the graph without owl:Ontology declarations and imports (the world tracks files)."""
-    header = {s for s in graph.subjects(rdflib.RDF.type, rdflib.OWL.Ontology)}
-    if not header:
-        return graph
-    result = rdflib.Graph()
-    for s, p, o in graph:
-        if s in header and (
-            str(p) in _HEADER_PREDICATES or (p == rdflib.RDF.type and o == rdflib.OWL.Ontology)
-        ):
-            continue
-        result.add((s, p, o))
-    return result
-
-
-def _load_graph(world: Any, graph_iri: str, graph: rdflib.Graph) -> None:
-    ontology = world.get_ontology(graph_iri)
-    data = graph.serialize(format="nt", encoding="utf-8")
-    ontology.load(fileobj=io.BytesIO(data), format="ntriples", reload=True)
-
-
-def _nt_term(term: str | LiteralValue) -> str:
-    if isinstance(term, LiteralValue):
-        text = rdflib.Literal(term.lexical).n3()
-        if term.language:
-            return f"{text}@{term.language}"
-        if term.datatype:
-            return f"{text}^^<{term.datatype}>"
-        return text
-    return f"<{term}>"
-
-
 def _replace_graph(world: Any, graph_iri: str, triples: Sequence[tuple[str, str, Any]]) -> None:
     for existing in list(world.ontologies.values()):
         if normalise_graph(existing.base_iri) == normalise_graph(graph_iri):
             existing.destroy()
     ontology = world.get_ontology(graph_iri)
-    lines = "".join(f"{_nt_term(s)} {_nt_term(p)} {_nt_term(o)} .\n" for s, p, o in triples)
-    ontology.load(fileobj=io.BytesIO(lines.encode("utf-8")), format="ntriples", reload=True)
-
-
-def _write_triples(
-    world: Any, graph_iri: str, triples: Sequence[tuple[str, str, str | LiteralValue]]
-) -> None:
-    """Add triples to one graph of the world through owlready2's quadstore API (O(1) each)."""
-    ontology = world.get_ontology(graph_iri)
-    for s, p, o in triples:
-        subject, predicate = world._abbreviate(s), world._abbreviate(p)
-        if isinstance(o, LiteralValue):
-            if o.language:
-                datatype: int | str = f"@{o.language}"
-            else:
-                datatype = world._abbreviate(o.datatype or f"{XSD}string")
-            value = o.value if isinstance(o.value, int | float) else o.lexical
-            ontology._add_data_triple_spod(subject, predicate, value, datatype)
-        else:
-            ontology._add_obj_triple_spo(subject, predicate, world._abbreviate(o))
-
-
-def _delete_values(world: Any, graph_iri: str, subject: str, props: set[str]) -> None:
-    ontology = world.get_ontology(graph_iri)
-    s = world._abbreviate(subject)
-    for prop in props:
-        p = world._abbreviate(prop)
-        ontology._del_obj_triple_spo(s, p, None)
-        ontology._del_data_triple_spod(s, p, None, None)
+    lines = "".join(
+        f"{ntriples_term(s)} {ntriples_term(p)} {ntriples_term(o)} .\n" for s, p, o in triples
+    )
+    ontology.graph.parse(io.BytesIO(lines.encode("utf-8")), format="ntriples")
+    ontology.loaded = True
 
 
 def index_to_graph(index: TripleIndex, *, include_inferred: bool = True) -> rdflib.Graph:

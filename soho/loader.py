@@ -7,7 +7,6 @@ from pathlib import Path
 
 from soho.knowledge_base import KnowledgeBase
 from soho.reasoning.cache import ReasoningCache
-from soho.sources import read_sources
 
 
 def load(
@@ -27,12 +26,10 @@ def load(
     """
     if isinstance(paths, (str, Path)):
         paths = [paths]
-    sources = read_sources(
+    return KnowledgeBase.create(
         [Path(p) for p in paths],
         catalog=None if catalog is None else Path(catalog),
         abox_only=abox_only,
-    )
-    cache = ReasoningCache(None if cache_dir is None else Path(cache_dir))
-    return KnowledgeBase.from_sources(
-        sources, store=None if store is None else Path(store), cache=cache
+        store=None if store is None else Path(store),
+        cache=ReasoningCache(None if cache_dir is None else Path(cache_dir)),
     )

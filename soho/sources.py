@@ -11,14 +11,15 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
+from typing import Any
 
-import rdflib
 from rdflib.namespace import OWL, RDF, RDFS
 
 from soho.catalog import CATALOG_FILE_NAME, catalog_for
 from soho.errors import InputError
-from soho.formats import OntologyFormat, ParsedFile, read_ontology_file
+from soho.formats import OntologyFormat, ParsedFile, load_into_world, read_ontology_file
 from soho.model import Diagnostic, Severity
+from soho.triples import graph_quads, write_triples
 
 REPO_ONTOLOGIES = Path(__file__).resolve().parents[1] / "ontologies"
 #: Our TBox: known without a catalog, so every file that imports it loads offline.
@@ -61,7 +62,7 @@ class SourceRole(StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class Source:
-    """One file loaded into the knowledge base."""
+    """One file loaded into the knowledge base (its triples are the world graph `graph_iri`)."""
 
     path: Path
     format: OntologyFormat
@@ -69,7 +70,6 @@ class Source:
     ontology_iri: str | None
     imports: tuple[str, ...]
     sha256: str
-    graph: rdflib.Graph
     text: str
 
     @property
@@ -95,12 +95,20 @@ class SourceSet:
             digest.update(source.role.value.encode())
         return digest.hexdigest()
 
+    @property
+    def graph_iris(self) -> frozenset[str]:
+        """Return the world graphs that hold the sources' triples."""
+        return frozenset(s.graph_iri.rstrip("#/") for s in self.sources)
 
-def _ontology_header(graph: rdflib.Graph) -> tuple[str | None, tuple[str, ...]]:
-    ontologies = [s for s in graph.subjects(RDF.type, OWL.Ontology) if isinstance(s, rdflib.URIRef)]
-    iri = str(ontologies[0]) if ontologies else None
-    imports = tuple(sorted({str(o) for s in ontologies for o in graph.objects(s, OWL.imports)}))
-    return iri, imports
+
+def _ontology_header(world: Any, graph_iri: str) -> tuple[str | None, tuple[str, ...]]:
+    ontologies, imports = [], set()
+    for s, p, o in graph_quads(world, graph_iri):
+        if p == str(RDF.type) and o == str(OWL.Ontology) and not s.startswith("_:"):
+            ontologies.append(s)
+        elif p == str(OWL.imports) and isinstance(o, str):
+            imports.add(o)
+    return (sorted(ontologies)[0] if ontologies else None), tuple(sorted(imports))
 
 
 def _normalise(iri: str) -> str:
@@ -108,9 +116,10 @@ def _normalise(iri: str) -> str:
 
 
 def read_sources(
-    paths: Sequence[Path], *, catalog: Path | None = None, abox_only: bool = False
+    paths: Sequence[Path], world: Any, *, catalog: Path | None = None, abox_only: bool = False
 ) -> SourceSet:
-    """Read `paths` and what they import; `abox_only` keeps their individuals, plus our TBox."""
+    """Load `paths` and what they import into `world`; `abox_only` keeps their individuals
+    (read against our TBox, which is added)."""
     if not paths:
         raise InputError("no ontology file given", hint="name at least one .owl/.ttl file")
     diagnostics: list[Diagnostic] = []
@@ -125,27 +134,22 @@ def read_sources(
         if key in loaded:
             continue
         parsed = read_ontology_file(path)
+        graph_iri = key.as_uri()
         if abox_only and role is SourceRole.GIVEN:
-            source = _abox_only_source(parsed, diagnostics)
-        else:
-            iri, imports = _ontology_header(parsed.graph)
-            source = _source(parsed, role, iri, imports)
-        loaded[key] = source
-        if source.role is SourceRole.ABOX_ONLY:
+            _load_abox_only(parsed, world, graph_iri, diagnostics)
+            loaded[key] = Source(
+                path, parsed.format, SourceRole.ABOX_ONLY, None, (), parsed.sha256, parsed.text
+            )
             continue
-        for imported in source.imports:
+        load_into_world(parsed, world, graph_iri)
+        iri, imports = _ontology_header(world, graph_iri)
+        loaded[key] = Source(path, parsed.format, role, iri, imports, parsed.sha256, parsed.text)
+        for imported in imports:
             target = _resolve_import(imported, mapping)
             if target is not None:
                 pending.append((target, SourceRole.IMPORTED))
     _report_unresolved_imports(tuple(loaded.values()), mapping, diagnostics)
     return SourceSet(tuple(loaded.values()), tuple(diagnostics), abox_only)
-
-
-def _source(
-    parsed: ParsedFile, role: SourceRole, iri: str | None, imports: tuple[str, ...]
-) -> Source:
-    digest = hashlib.sha256(parsed.text.encode("utf-8")).hexdigest()
-    return Source(parsed.path, parsed.format, role, iri, imports, digest, parsed.graph, parsed.text)
 
 
 def _resolve_import(iri: str, mapping: Mapping[str, Path]) -> Path | None:
@@ -193,36 +197,40 @@ def _line_of_import(text: str, iri: str) -> int | None:
     return None if index < 0 else text.count("\n", 0, index) + 1
 
 
-def _abox_only_source(parsed: ParsedFile, diagnostics: list[Diagnostic]) -> Source:
-    """Keep only the file's individuals and their assertions (its TBox copy is replaced by ours)."""
-    graph = parsed.graph
-    schema_subjects = {s for t in _TBOX_TYPES for s in graph.subjects(RDF.type, t)}
-    swrl = {s for s, _, o in graph.triples((None, RDF.type, None)) if str(o).startswith(_SWRL)}
-    individuals = {
-        s
-        for s, _, o in graph.triples((None, RDF.type, None))
-        if isinstance(s, rdflib.URIRef)
-        and s not in schema_subjects
-        and s not in swrl
-        and not str(o).startswith(_SWRL)
-    }
-    kept = rdflib.Graph()
+def _load_abox_only(
+    parsed: ParsedFile, world: Any, graph_iri: str, diagnostics: list[Diagnostic]
+) -> None:
+    """Load only the file's individuals and their assertions (its TBox copy is replaced by ours)."""
+    import owlready2
+
+    scratch = owlready2.World()
+    try:
+        load_into_world(parsed, scratch, "urn:soho-cell:scratch")
+        triples = list(graph_quads(scratch, "urn:soho-cell:scratch"))
+    finally:
+        scratch.close()
+    rdf_type = str(RDF.type)
+    schema_types = {str(t) for t in _TBOX_TYPES}
+    typed = [(s, o) for s, p, o in triples if p == rdf_type and isinstance(o, str)]
+    excluded = {s for s, o in typed if o in schema_types or o.startswith(_SWRL)}
+    individuals = {s for s, _ in typed if not s.startswith("_:") and s not in excluded}
+    kept = []
     dropped_blank = 0
-    for s, p, o in graph:
+    for s, p, o in triples:
         if s not in individuals:
             continue
-        if isinstance(o, rdflib.BNode):
+        if isinstance(o, str) and o.startswith("_:"):
             dropped_blank += 1
             continue
-        kept.add((s, p, o))
+        kept.append((s, p, o))
+    write_triples(world, graph_iri, kept)
     if dropped_blank:
         diagnostics.append(
             Diagnostic(
                 severity=Severity.WARNING,
                 code="abox-anonymous-dropped",
                 message=f"{dropped_blank} assertion(s) with anonymous class expressions were "
-                "dropped "
-                "in ABox-only mode",
+                "dropped in ABox-only mode",
                 hint="assert named classes on individuals",
                 file=str(parsed.path),
             )
@@ -235,8 +243,4 @@ def _abox_only_source(parsed: ParsedFile, diagnostics: list[Diagnostic]) -> Sour
             f"{parsed.path.name}; its own TBox was replaced by ours",
             file=str(parsed.path),
         )
-    )
-    digest = hashlib.sha256(parsed.text.encode("utf-8")).hexdigest()
-    return Source(
-        parsed.path, parsed.format, SourceRole.ABOX_ONLY, None, (), digest, kept, parsed.text
     )

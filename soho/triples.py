@@ -7,9 +7,8 @@ robot, inferred Human and Cobot, makes owlready2 raise in `FusionClass`).
 
 from __future__ import annotations
 
-import io
 from collections import defaultdict
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -138,8 +137,55 @@ def world_to_graph(world: Any, *, exclude_graphs: Iterable[str] = ()) -> rdflib.
     return graph
 
 
-def load_graph_into_world(world: Any, graph_iri: str, graph: rdflib.Graph) -> None:
-    """Add an rdflib graph's triples to `world` as the owlready2 ontology `graph_iri`."""
+XSD = "http://www.w3.org/2001/XMLSchema#"
+_NT_ESCAPES = str.maketrans({"\\": "\\\\", '"': '\\"', "\n": "\\n", "\r": "\\r", "\t": "\\t"})
+
+
+def ntriples_term(term: Term | LiteralValue) -> str:
+    """Return an IRI, blank node or literal in N-Triples syntax."""
+    if isinstance(term, LiteralValue):
+        text = '"' + term.lexical.translate(_NT_ESCAPES) + '"'
+        if term.language:
+            return f"{text}@{term.language}"
+        if term.datatype:
+            return f"{text}^^<{term.datatype}>"
+        return text
+    if term.startswith("_:"):
+        return term
+    return f"<{term}>"
+
+
+def graph_quads(world: Any, graph_iri: str) -> Iterator[tuple[Term, Term, Term | LiteralValue]]:
+    """Yield the triples of one graph (owlready2 ontology) of the world."""
+    wanted = graph_iri.rstrip("#/")
+    for context, s, p, o in iter_world_quads(world):
+        if context.rstrip("#/") == wanted:
+            yield s, p, o
+
+
+def write_triples(
+    world: Any, graph_iri: str, triples: Sequence[tuple[str, str, str | LiteralValue]]
+) -> None:
+    """Add triples to one graph of the world through owlready2's quadstore API (O(1) each)."""
     ontology = world.get_ontology(graph_iri)
-    data = graph.serialize(format="nt", encoding="utf-8")
-    ontology.load(fileobj=io.BytesIO(data), format="ntriples", reload=True)
+    for s, p, o in triples:
+        subject, predicate = world._abbreviate(s), world._abbreviate(p)
+        if isinstance(o, LiteralValue):
+            if o.language:
+                datatype: int | str = f"@{o.language}"
+            else:
+                datatype = world._abbreviate(o.datatype or f"{XSD}string")
+            value = o.value if isinstance(o.value, int | float) else o.lexical
+            ontology._add_data_triple_spod(subject, predicate, value, datatype)
+        else:
+            ontology._add_obj_triple_spo(subject, predicate, world._abbreviate(o))
+
+
+def delete_values(world: Any, graph_iri: str, subject: str, props: set[str]) -> None:
+    """Delete the values of `props` on `subject` in one graph of the world."""
+    ontology = world.get_ontology(graph_iri)
+    s = world._abbreviate(subject)
+    for prop in props:
+        p = world._abbreviate(prop)
+        ontology._del_obj_triple_spo(s, p, None)
+        ontology._del_data_triple_spod(s, p, None, None)

@@ -13,23 +13,13 @@ class SOHO:
     """Terms in SOHO's namespace."""
 
     NS: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#"
-    ActingCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActingCapability"  # class
-    )
+    ActingCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ActingCapability"  # class
     Action: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Action"  # class
     Assembly: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Assembly"  # class
-    AutonomousAgent: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousAgent"  # class
-    )
-    AutonomousRobot: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousRobot"  # class
-    )
-    BehaviorPreference: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#BehaviorPreference"  # class
-    )
-    BinaryProductionLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#BinaryProductionLocation"  # class
-    )
+    AutonomousAgent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousAgent"  # class
+    AutonomousRobot: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#AutonomousRobot"  # class
+    BehaviorPreference: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#BehaviorPreference"  # class
+    BinaryProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#BinaryProductionLocation"  # class
     Branch: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Branch"  # class
     Capability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Capability"  # class
     ChangeOver: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ChangeOver"  # class
@@ -38,78 +28,46 @@ class SOHO:
     Collect: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Collect"  # class
     Communication: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Communication"  # class
     ComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ComplexTask"  # class
-    CompoundProductionGoal: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundProductionGoal"  # class
-    )
-    CompoundWorkPiece: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundWorkPiece"  # class
-    )
-    ConjunctiveComplexTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ConjunctiveComplexTask"  # class
-    )
+    CompoundProductionGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundProductionGoal"  # class
+    CompoundWorkPiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#CompoundWorkPiece"  # class
+    ConjunctiveComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ConjunctiveComplexTask"  # class
     Disassembly: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Disassembly"  # class
-    DisjunctiveComplexTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#DisjunctiveComplexTask"  # class
-    )
+    DisjunctiveComplexTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#DisjunctiveComplexTask"  # class
     ExecutionNorm: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ExecutionNorm"  # class
     ExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ExpertiseLevel"  # class
     FixedObstacle: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#FixedObstacle"  # class
     Fixture: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Fixture"  # class
     Function: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Function"  # class
     GoalOrdering: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#GoalOrdering"  # class
-    GraspObjectCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#GraspObjectCapability"  # class
-    )
+    GraspObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#GraspObjectCapability"  # class
     HRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HRCTask"  # class
     Human: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Human"  # class
     HumanFunction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanFunction"  # class
     HumanWorker: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#HumanWorker"  # class
     Independent: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Independent"  # class
-    IndependentHRCTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#IndependentHRCTask"  # class
-    )
+    IndependentHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#IndependentHRCTask"  # class
     Inspection: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Inspection"  # class
-    InteractionModality: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#InteractionModality"  # class
-    )
+    InteractionModality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#InteractionModality"  # class
     Join: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Join"  # class
     LinearTrack: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#LinearTrack"  # class
     ManualGuidance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ManualGuidance"  # class
     Motion: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Motion"  # class
     MoveObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObject"  # class
-    MoveObjectCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObjectCapability"  # class
-    )
-    MulticapacityProductionLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#MulticapacityProductionLocation"  # class
-    )
-    OperativeConstraint: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#OperativeConstraint"  # class
-    )
+    MoveObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MoveObjectCapability"  # class
+    MulticapacityProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#MulticapacityProductionLocation"  # class
+    OperativeConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#OperativeConstraint"  # class
     Pallet: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Pallet"  # class
-    ParallelExecutionConstraint: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ParallelExecutionConstraint"  # class
-    )
+    ParallelExecutionConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ParallelExecutionConstraint"  # class
     PickObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PickObject"  # class
     PickPlace: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PickPlace"  # class
     PlaceObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObject"  # class
-    PlaceObjectCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObjectCapability"  # class
-    )
-    PrecedenceConstraint: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#PrecedenceConstraint"  # class
-    )
+    PlaceObjectCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PlaceObjectCapability"  # class
+    PrecedenceConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#PrecedenceConstraint"  # class
     ProductionGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionGoal"  # class
-    ProductionLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionLocation"  # class
-    )
-    ProductionMethod: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionMethod"  # class
-    )
+    ProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionLocation"  # class
+    ProductionMethod: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionMethod"  # class
     ProductionNorm: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionNorm"  # class
-    ProductionObject: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionObject"  # class
-    )
+    ProductionObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionObject"  # class
     ProductionTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#ProductionTask"  # class
     Receive: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Receive"  # class
     Release: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Release"  # class
@@ -117,39 +75,23 @@ class SOHO:
     Screw: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Screw"  # class
     Send: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Send"  # class
     Sense: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Sense"  # class
-    SensingCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SensingCapability"  # class
-    )
+    SensingCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SensingCapability"  # class
     Sequential: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Sequential"  # class
-    SequentialExecutionConstraint: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialExecutionConstraint"  # class
-    )
-    SequentialHRCTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialHRCTask"  # class
-    )
-    SharableProductionLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableProductionLocation"  # class
-    )
+    SequentialExecutionConstraint: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialExecutionConstraint"  # class
+    SequentialHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SequentialHRCTask"  # class
+    SharableProductionLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SharableProductionLocation"  # class
     SimpleTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleTask"  # class
-    SimpleWorkpiece: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleWorkpiece"  # class
-    )
+    SimpleWorkpiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimpleWorkpiece"  # class
     Simultaneous: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Simultaneous"  # class
-    SimultaneousHRCTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimultaneousHRCTask"  # class
-    )
+    SimultaneousHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SimultaneousHRCTask"  # class
     SocialGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SocialGoal"  # class
     Stabilize: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Stabilize"  # class
     Store: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Store"  # class
     StowObject: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#StowObject"  # class
     Supportive: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Supportive"  # class
-    SupportiveHRCTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SupportiveHRCTask"  # class
-    )
+    SupportiveHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SupportiveHRCTask"  # class
     Synchronous: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Synchronous"  # class
-    SynchronousHRCTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#SynchronousHRCTask"  # class
-    )
+    SynchronousHRCTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#SynchronousHRCTask"  # class
     Test: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Test"  # class
     Tool: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Tool"  # class
     Unscrew: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Unscrew"  # class
@@ -157,185 +99,73 @@ class SOHO:
     Weld: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#Weld"  # class
     WorkOperator: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkOperator"  # class
     WorkPiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkPiece"  # class
-    WorkerPerformance: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerPerformance"  # class
-    )
+    WorkerPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerPerformance"  # class
     WorkerQuality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerQuality"  # class
-    WorkerTaskPerformance: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskPerformance"  # class
-    )
-    canBeAssignedTo: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBeAssignedTo"  # object property
-    )
-    canBePerformedBy: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBePerformedBy"  # object property
-    )
-    canPerform: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#canPerform"  # object property
-    )
-    concernsFunction: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#concernsFunction"  # object property
-    )
-    constrains: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#constrains"  # object property
-    )
+    WorkerTaskPerformance: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#WorkerTaskPerformance"  # class
+    canBeAssignedTo: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBeAssignedTo"  # object property
+    canBePerformedBy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canBePerformedBy"  # object property
+    canPerform: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#canPerform"  # object property
+    concernsFunction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#concernsFunction"  # object property
+    constrains: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#constrains"  # object property
     expert: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#expert"  # individual
-    hasAccuracy: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasAccuracy"  # data property
-    )
-    hasApproachOffsetX: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetX"  # data property
-    )
-    hasApproachOffsetY: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetY"  # data property
-    )
-    hasApproachOffsetZ: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetZ"  # data property
-    )
-    hasCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCapability"  # object property
-    )
-    hasDuration: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDuration"  # data property
-    )
-    hasDurationUncertainty: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDurationUncertainty"  # data property
-    )
-    hasExpertiseLevel: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseLevel"  # object property
-    )
-    hasExpertiseRank: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseRank"  # data property
-    )
-    hasExtendedInstruction: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExtendedInstruction"  # data property
-    )
-    hasFixture: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasFixture"  # object property
-    )
-    hasGraspOffsetX: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetX"  # data property
-    )
-    hasGraspOffsetY: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetY"  # data property
-    )
-    hasGraspOffsetZ: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetZ"  # data property
-    )
-    hasHandedness: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasHandedness"  # data property
-    )
+    hasAccuracy: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasAccuracy"  # data property
+    hasApproachOffsetX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetX"  # data property
+    hasApproachOffsetY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetY"  # data property
+    hasApproachOffsetZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasApproachOffsetZ"  # data property
+    hasCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasCapability"  # object property
+    hasDuration: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDuration"  # data property
+    hasDurationUncertainty: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasDurationUncertainty"  # data property
+    hasExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseLevel"  # object property
+    hasExpertiseRank: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExpertiseRank"  # data property
+    hasExtendedInstruction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasExtendedInstruction"  # data property
+    hasFixture: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasFixture"  # object property
+    hasGraspOffsetX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetX"  # data property
+    hasGraspOffsetY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetY"  # data property
+    hasGraspOffsetZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasGraspOffsetZ"  # data property
+    hasHandedness: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasHandedness"  # data property
     hasLabel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasLabel"  # data property
-    hasMaxSpaceCapacity: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMaxSpaceCapacity"  # data property
-    )
-    hasMeasuredDuration: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMeasuredDuration"  # data property
-    )
-    hasMinSpaceCapacity: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMinSpaceCapacity"  # data property
-    )
+    hasMaxSpaceCapacity: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMaxSpaceCapacity"  # data property
+    hasMeasuredDuration: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMeasuredDuration"  # data property
+    hasMinSpaceCapacity: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasMinSpaceCapacity"  # data property
     hasOutcome: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasOutcome"  # data property
-    hasPlainInstruction: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPlainInstruction"  # data property
-    )
-    hasPositionX: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionX"  # data property
-    )
-    hasPositionY: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionY"  # data property
-    )
-    hasPositionZ: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionZ"  # data property
-    )
-    hasProcedureDescription: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureDescription"  # data property
-    )
-    hasProcedureId: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureId"  # data property
-    )
-    hasProcedureName: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureName"  # data property
-    )
-    hasQualityName: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityName"  # data property
-    )
-    hasQualityValue: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityValue"  # data property
-    )
+    hasPlainInstruction: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPlainInstruction"  # data property
+    hasPositionX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionX"  # data property
+    hasPositionY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionY"  # data property
+    hasPositionZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasPositionZ"  # data property
+    hasProcedureDescription: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureDescription"  # data property
+    hasProcedureId: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureId"  # data property
+    hasProcedureName: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasProcedureName"  # data property
+    hasQualityName: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityName"  # data property
+    hasQualityValue: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasQualityValue"  # data property
     hasSizeX: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeX"  # data property
     hasSizeY: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeY"  # data property
     hasSizeZ: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasSizeZ"  # data property
     hasTarget: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasTarget"  # object property
-    hasTimestamp: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasTimestamp"  # data property
-    )
-    hasUncertaintyIndex: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertaintyIndex"  # data property
-    )
-    hasWorkpiece: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasWorkpiece"  # object property
-    )
+    hasTimestamp: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasTimestamp"  # data property
+    hasUncertaintyIndex: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasUncertaintyIndex"  # data property
+    hasWorkpiece: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasWorkpiece"  # object property
     hasYaw: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#hasYaw"  # data property
-    intermediate: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#intermediate"  # individual
-    )
-    isFirstGoal: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstGoal"  # object property
-    )
-    isFirstTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstTask"  # object property
-    )
-    isLocatedAt: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isLocatedAt"  # object property
-    )
-    isMountedOn: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isMountedOn"  # object property
-    )
-    isPerformanceOf: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isPerformanceOf"  # object property
-    )
-    isSecondGoal: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondGoal"  # object property
-    )
-    isSecondTask: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondTask"  # object property
-    )
+    intermediate: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#intermediate"  # individual
+    isFirstGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstGoal"  # object property
+    isFirstTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isFirstTask"  # object property
+    isLocatedAt: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isLocatedAt"  # object property
+    isMountedOn: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isMountedOn"  # object property
+    isPerformanceOf: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isPerformanceOf"  # object property
+    isSecondGoal: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondGoal"  # object property
+    isSecondTask: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#isSecondTask"  # object property
     novice: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#novice"  # individual
-    prefersAudioNotifications: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersAudioNotifications"  # data property
-    )
-    prefersInstructionDetail: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersInstructionDetail"  # data property
-    )
-    prefersLanguage: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersLanguage"  # data property
-    )
-    prefersModality: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersModality"  # data property
-    )
-    prefersRobotInformation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersRobotInformation"  # data property
-    )
-    prefersTextSize: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersTextSize"  # data property
-    )
+    prefersAudioNotifications: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersAudioNotifications"  # data property
+    prefersInstructionDetail: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersInstructionDetail"  # data property
+    prefersLanguage: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersLanguage"  # data property
+    prefersModality: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersModality"  # data property
+    prefersRobotInformation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersRobotInformation"  # data property
+    prefersTextSize: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#prefersTextSize"  # data property
     requires: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requires"  # object property
-    requiresCapability: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresCapability"  # object property
-    )
-    requiresEndLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresEndLocation"  # object property
-    )
-    requiresExpertiseLevel: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresExpertiseLevel"  # object property
-    )
-    requiresLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresLocation"  # object property
-    )
-    requiresStartLocation: Final = (
-        "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresStartLocation"  # object property
-    )
+    requiresCapability: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresCapability"  # object property
+    requiresEndLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresEndLocation"  # object property
+    requiresExpertiseLevel: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresExpertiseLevel"  # object property
+    requiresLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresLocation"  # object property
+    requiresStartLocation: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#requiresStartLocation"  # object property
     usesDevice: Final = "http://pst.istc.cnr.it/ontologies/2019/01/soho#usesDevice"  # data property
 
 
@@ -351,14 +181,8 @@ class DUL:
     Quality: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#Quality"  # class
     Region: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#Region"  # class
     describes: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#describes"  # object property
-    hasConstituent: Final = (
-        "http://www.loa-cnr.it/ontologies/DUL.owl#hasConstituent"  # object property
-    )
+    hasConstituent: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasConstituent"  # object property
     hasQuality: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#hasQuality"  # object property
-    isConstituentOf: Final = (
-        "http://www.loa-cnr.it/ontologies/DUL.owl#isConstituentOf"  # object property
-    )
-    isDescribedBy: Final = (
-        "http://www.loa-cnr.it/ontologies/DUL.owl#isDescribedBy"  # object property
-    )
+    isConstituentOf: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isConstituentOf"  # object property
+    isDescribedBy: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isDescribedBy"  # object property
     isQualityOf: Final = "http://www.loa-cnr.it/ontologies/DUL.owl#isQualityOf"  # object property

@@ -49,7 +49,7 @@ def test_every_syntax_parses_whatever_the_extension(tmp_path: Path, text: str, n
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     parsed = read_ontology_file(path)
-    assert len(parsed.graph) >= 1
+    assert parsed.data and parsed.sha256
 
 
 def _error(tmp_path: Path, content: bytes | str, name: str = "broken.owl") -> InputError:

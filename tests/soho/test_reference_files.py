@@ -36,9 +36,8 @@ def test_every_reference_file_loads_offline(
     kb.reason()
     (source,) = kb.sources.sources
     assert source.format.value == syntax
-    named = {
-        c for c in source.graph.subjects(rdflib.RDF.type, OWL_CLASS) if isinstance(c, rdflib.URIRef)
-    }
+    graph = kb.rdflib_graph(include_inferred=False)
+    named = {c for c in graph.subjects(rdflib.RDF.type, OWL_CLASS) if isinstance(c, rdflib.URIRef)}
     assert len(named) >= min_classes
     warnings = [d for d in kb.knowledge().diagnostics if d.code == "import-unresolved"]
     assert warnings and "DUL.owl" in warnings[0].message  # a warning, never a network access

@@ -4,7 +4,19 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from soho.sources import SourceRole, read_sources
+import owlready2
+
+from soho.sources import SourceRole, SourceSet
+from soho.sources import read_sources as _read_sources
+
+
+def read_sources(paths: list[Path]) -> SourceSet:
+    world = owlready2.World()
+    try:
+        return _read_sources(paths, world)
+    finally:
+        world.close()
+
 
 BASE = """@prefix owl: <http://www.w3.org/2002/07/owl#> .
 @prefix ex: <http://example.org/> .
