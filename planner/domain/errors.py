@@ -10,13 +10,41 @@ class DomainError(Exception):
 
 
 class DomainFormatError(DomainError):
-    """A domain or problem file that cannot be read; names the file and line."""
+    """A domain or problem file that cannot be read or written; names the file and where in it.
 
-    def __init__(self, message: str, *, path: Path | str | None = None, line: int | None = None):
-        where = ""
-        if path is not None:
-            where = f"{path}:{line}: " if line is not None else f"{path}: "
-        super().__init__(where + message)
+    `line` and `column` (from 1) locate the problem in DDL/PDL text; `json_path`
+    (`$.rules[2].tokens`) locates it in a JSON document. `reason` is the message without the
+    location.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        path: Path | str | None = None,
+        line: int | None = None,
+        column: int | None = None,
+        json_path: str | None = None,
+    ):
+        super().__init__(_location(path, line, column, json_path) + message)
         self.path = None if path is None else Path(path)
         self.line = line
+        self.column = column
+        self.json_path = json_path
         self.reason = message
+
+
+def _location(
+    path: Path | str | None, line: int | None, column: int | None, json_path: str | None
+) -> str:
+    parts: list[str] = []
+    if path is not None:
+        where = str(path)
+        if line is not None:
+            where += f":{line}" + (f":{column}" if column is not None else "")
+        parts.append(where)
+    elif line is not None:
+        parts.append(f"line {line}" + (f", column {column}" if column is not None else ""))
+    if json_path is not None:
+        parts.append(json_path)
+    return "".join(f"{part}: " for part in parts)

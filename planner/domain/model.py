@@ -10,6 +10,7 @@ PLATINUm's DDL has integer bounds only. `None` as an upper bound means unbounded
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
@@ -477,8 +478,10 @@ class RiskEntry:
     risk: float
 
     def __post_init__(self) -> None:
-        if not self.risk >= 0:
-            raise DomainError(f"risk of {self.human.value} with {self.robot.value} must be ≥ 0")
+        if not (self.risk >= 0 and math.isfinite(self.risk)):
+            raise DomainError(
+                f"risk of {self.human.value} with {self.robot.value} must be finite and ≥ 0"
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -492,6 +495,13 @@ class WorkerAnnotation:
     handedness: str = "right"  # right | left
     instruction_detail: str = "plain"  # plain | extended
     language: str = "en"
+
+    def __post_init__(self) -> None:
+        if not (self.uncertainty_index >= 0 and math.isfinite(self.uncertainty_index)):
+            raise DomainError(
+                f"worker {self.name}: uncertainty index {self.uncertainty_index} must be finite "
+                "and ≥ 0 (Eq. 4 uses 0.8, 0.5, 0.2)"
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -531,6 +541,13 @@ class Domain:
 
     def __post_init__(self) -> None:
         _check_identifier("domain", self.name)
+        if self.origin < 0:
+            raise DomainError(f"domain {self.name}: origin {self.origin} must be ≥ 0")
+        if not (math.isfinite(self.time_unit_seconds) and self.time_unit_seconds > 0):
+            raise DomainError(
+                f"domain {self.name}: time_unit_seconds {self.time_unit_seconds} must be a "
+                "positive, finite number of seconds"
+            )
         if self.horizon <= self.origin:
             raise DomainError(
                 f"domain {self.name}: horizon {self.horizon} must exceed origin {self.origin}"
@@ -636,6 +653,8 @@ class Problem:
 
     def __post_init__(self) -> None:
         _check_identifier("problem", self.name)
+        if self.horizon is not None and self.horizon < 1:
+            raise DomainError(f"problem {self.name}: horizon {self.horizon} must be ≥ 1")
         ids = [t.id for t in self.tokens]
         duplicates = sorted({i for i in ids if ids.count(i) > 1})
         if duplicates:
