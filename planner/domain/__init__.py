@@ -1,6 +1,14 @@
 """The planning-domain IR: state variables, synchronization rules, problems (and their formats)."""
 
 from planner.domain.errors import DomainError, DomainFormatError
+from planner.domain.json_encode import SCHEMA_VERSION
+from planner.domain.json_schema import SchemaName, schema_text
+from planner.domain.jsonio import (
+    domain_from_json,
+    domain_to_json,
+    problem_from_json,
+    problem_to_json,
+)
 from planner.domain.model import (
     ANY_DISTANCE,
     AgentKind,
@@ -35,6 +43,7 @@ from planner.domain.model import (
 
 __all__ = [
     "ANY_DISTANCE",
+    "SCHEMA_VERSION",
     "AgentKind",
     "AgentTimeline",
     "Annotation",
@@ -54,6 +63,7 @@ __all__ = [
     "ProblemTokenKind",
     "RelationKind",
     "RiskEntry",
+    "SchemaName",
     "StateVariable",
     "Successor",
     "SynchronizationRule",
@@ -64,5 +74,10 @@ __all__ = [
     "Value",
     "ValueRef",
     "WorkerAnnotation",
+    "domain_from_json",
+    "domain_to_json",
     "iter_values",
+    "problem_from_json",
+    "problem_to_json",
+    "schema_text",
 ]
