@@ -1,6 +1,26 @@
 """The planning-domain IR: state variables, synchronization rules, problems (and their formats)."""
 
+from planner.domain.ddl import (
+    DomainReading,
+    FormatWarning,
+    FormatWarningKind,
+    ProblemReading,
+    read_ddl,
+    read_ddl_with_warnings,
+    read_pdl,
+    read_pdl_with_warnings,
+    write_ddl,
+    write_pdl,
+)
 from planner.domain.errors import DomainError, DomainFormatError
+from planner.domain.files import (
+    read_domain_file,
+    read_domain_file_with_warnings,
+    read_problem_file,
+    read_problem_file_with_warnings,
+    write_domain_file,
+    write_problem_file,
+)
 from planner.domain.json_encode import SCHEMA_VERSION
 from planner.domain.json_schema import SchemaName, schema_text
 from planner.domain.jsonio import (
@@ -53,12 +73,16 @@ __all__ = [
     "Domain",
     "DomainError",
     "DomainFormatError",
+    "DomainReading",
     "EnumerationParameterType",
+    "FormatWarning",
+    "FormatWarningKind",
     "NumericParameterType",
     "ParameterConstraint",
     "ParameterOperator",
     "ParameterType",
     "Problem",
+    "ProblemReading",
     "ProblemToken",
     "ProblemTokenKind",
     "RelationKind",
@@ -79,5 +103,17 @@ __all__ = [
     "iter_values",
     "problem_from_json",
     "problem_to_json",
+    "read_ddl",
+    "read_ddl_with_warnings",
+    "read_domain_file",
+    "read_domain_file_with_warnings",
+    "read_pdl",
+    "read_pdl_with_warnings",
+    "read_problem_file",
+    "read_problem_file_with_warnings",
     "schema_text",
+    "write_ddl",
+    "write_domain_file",
+    "write_pdl",
+    "write_problem_file",
 ]
