@@ -22,8 +22,14 @@ def dumps(value: JsonValue, *, ascii_only: bool = False) -> str:
     return _dump(value, 0, ascii_only) + "\n"
 
 
+_ENCODERS = {
+    ascii_only: json.JSONEncoder(ensure_ascii=ascii_only, allow_nan=False)
+    for ascii_only in (False, True)
+}
+
+
 def _scalar(value: JsonValue, ascii_only: bool) -> str:
-    return json.dumps(value, ensure_ascii=ascii_only, allow_nan=False)
+    return _ENCODERS[ascii_only].encode(value)
 
 
 def _flat(value: JsonValue) -> bool:

@@ -50,13 +50,24 @@ def _validator(location: SchemaLocation) -> Draft202012Validator:
     from jsonschema import Draft202012Validator  # noqa: PLC0415
 
     schema = _schema(location.schema)
-    if location.definition is not None:
-        schema = {
-            "$schema": schema["$schema"],
-            "$defs": schema["$defs"],
-            "$ref": f"#/$defs/{location.definition}",
-        }
-    return Draft202012Validator(schema)
+    definitions = schema["$defs"]
+    root = schema if location.definition is None else definitions[location.definition]
+    return Draft202012Validator({"$schema": schema["$schema"], **_inline(root, definitions)})
+
+
+def _inline(node: Any, definitions: dict[str, Any]) -> Any:
+    """Return `node` with every `{"$ref": "#/$defs/x"}` replaced by the definition itself.
+
+    The schemas are not recursive, so this terminates; validating the inlined tree is about
+    twice as fast as resolving thousands of references in a large domain.
+    """
+    if isinstance(node, dict):
+        if set(node) == {"$ref"} and node["$ref"].startswith("#/$defs/"):
+            return _inline(definitions[node["$ref"].removeprefix("#/$defs/")], definitions)
+        return {k: _inline(v, definitions) for k, v in node.items() if k != "$defs"}
+    if isinstance(node, list):
+        return [_inline(item, definitions) for item in node]
+    return node
 
 
 def json_path(parts: tuple[str | int, ...], *, root: str = "$") -> str:

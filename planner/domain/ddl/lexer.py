@@ -25,16 +25,18 @@ class TokenKind(StrEnum):
     EOF = "end of file"
 
 
+# Whitespace and comments are skipped as the prefix of each token, so every match is a token.
 _PATTERN = re.compile(
     r"""
-    (?P<ws>[ \t\r\n\f\v]+)
-  | (?P<line_comment>//[^\n]*)
-  | (?P<block_comment>/\*.*?\*/)
-  | (?P<id>[A-Za-z_][A-Za-z0-9_\-@]*)
-  | (?P<var>\?[A-Za-z_][A-Za-z0-9_\-@]*)
-  | (?P<int>[0-9]+)
-  | (?P<punct><=|>=|!=|[{}()\[\],;:.=<>+\-*!?])
-  | (?P<bad>.)
+    (?:[ \t\r\n\f\v]+|//[^\n]*|/\*.*?\*/)*
+    (?:
+        (?P<id>[A-Za-z_][A-Za-z0-9_\-@]*)
+      | (?P<var>\?[A-Za-z_][A-Za-z0-9_\-@]*)
+      | (?P<int>[0-9]+)
+      | (?P<punct><=|>=|!=|[{}()\[\],;:.=<>+\-*!?])
+      | (?P<end>\Z)
+      | (?P<bad>.)
+    )
     """,
     re.VERBOSE | re.DOTALL,
 )
@@ -71,23 +73,22 @@ def tokenize(text: str, *, source: Path | str | None = None) -> Tokens:
     line_starts = [0, *(m.end() for m in re.finditer("\n", text))]
     for match in _PATTERN.finditer(text):
         group = match.lastgroup
-        if group in ("ws", "line_comment", "block_comment"):
-            continue
+        if group == "end":
+            break
+        assert group is not None
+        start = match.start(group)
         if group == "bad":
             tokens = Tokens((), (), (), text, source, tuple(line_starts))
-            char = match.group()
-            if text.startswith("/*", match.start()):
-                raise tokens.error(
-                    match.start(), "this /* comment is never closed; add */ where it ends"
-                )
+            if text.startswith("/*", start):
+                raise tokens.error(start, "this /* comment is never closed; add */ where it ends")
             raise tokens.error(
-                match.start(),
-                f"unexpected character {char!r}; DDL names use letters, digits, '_', '-' and '@'",
+                start,
+                f"unexpected character {text[start]!r}; DDL names use letters, digits, '_', '-' "
+                "and '@'",
             )
-        assert group is not None
         kinds.append(_KINDS[group])
-        texts.append(match.group())
-        offsets.append(match.start())
+        texts.append(match.group(group))
+        offsets.append(start)
     # Three EOF tokens, so the parser may look two tokens ahead without bounds checks.
     kinds.extend((TokenKind.EOF,) * 3)
     texts.extend(("",) * 3)

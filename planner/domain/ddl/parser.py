@@ -93,7 +93,7 @@ class _Parser:
         return self.tokens.error(self.offsets[self.i], f"expected {expected}, found {self.found()}")
 
     def at(self, text: str) -> bool:
-        return self.texts[self.i] == text and self.kinds[self.i] is not TokenKind.EOF
+        return self.texts[self.i] == text  # never true at EOF, whose text is ""
 
     def expect(self, text: str, expected: str | None = None) -> int:
         if not self.at(text):
