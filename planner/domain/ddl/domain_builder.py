@@ -81,6 +81,16 @@ class _DomainBuilder:
             for name, decl in self.comp_types.items()
         }
         type_builder.report_stale_metadata()
+        used = {comp.type_name for comp in self.components.values()}
+        for name, decl in self.comp_types.items():
+            if name not in used:
+                self.ctx.warn(
+                    W.UNUSED_TYPE,
+                    name,
+                    f"COMP_TYPE {name} is used by no COMPONENT; the IR has no standalone types, "
+                    "so it is not kept",
+                    decl.offset,
+                )
         state_variables = tuple(
             self._state_variable(comp, roles[name], types) for name, comp in self.components.items()
         )

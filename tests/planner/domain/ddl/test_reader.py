@@ -259,6 +259,13 @@ def test_timeline_names_that_do_not_match_warn_and_use_the_component() -> None:
     assert (rule.timeline, rule.tokens[0].timeline) == ("goals", "tasks")
 
 
+def test_unused_types_warn_and_are_not_kept() -> None:
+    reading = _read(ROBOT_TYPE + GOAL_TYPE + COMPONENTS.splitlines()[1] + "\n")
+    assert _kinds(reading) == [FormatWarningKind.UNUSED_TYPE]
+    assert reading.warnings[0].subject == "GoalType"
+    assert [sv.type_name for sv in reading.domain.state_variables] == ["RobotType"]
+
+
 def test_a_trailing_problem_is_ignored_with_a_warning() -> None:
     reading = read_ddl_with_warnings(
         HEADER + ROBOT_TYPE + COMPONENTS.splitlines()[1] + "\n}\nPROBLEM p (DOMAIN cell) { }"
