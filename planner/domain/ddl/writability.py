@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from planner.domain.ddl.names import DDL_KEYWORDS, ddl_value_name
 from planner.domain.ddl.parser import parse_expression
-from planner.domain.errors import DomainFormatError
+from planner.domain.errors import DomainError, DomainFormatError
 from planner.domain.model import (
     IDENTIFIER,
     VARIABLE,
@@ -114,9 +114,7 @@ def check_problem(problem: Problem, domain: Domain) -> None:
     check_name(what, problem.domain, "domain name")
     try:
         problem.check_against(domain)
-    except DomainFormatError:
-        raise
-    except Exception as error:
+    except DomainError as error:
         raise _fail(what, str(error)) from None
     for token in problem.tokens:
         check_name(what, token.id, "token id")
