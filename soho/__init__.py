@@ -49,7 +49,7 @@ from soho.model import (
     Vector3,
     WorkerProfile,
 )
-from soho.validation.validate import ValidationReport, Violation
+from soho.validation.report import ValidationReport, Violation
 
 __all__ = [
     "Agent",

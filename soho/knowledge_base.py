@@ -57,7 +57,8 @@ from soho.triples import (
     to_rdflib_literal,
     write_triples,
 )
-from soho.validation.validate import ValidationReport, validate_graph
+from soho.validation.report import ValidationReport
+from soho.validation.validate import validate_graph
 from soho.vocab import SOHO
 
 RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
@@ -331,7 +332,7 @@ class KnowledgeBase:
     def validate(self) -> ValidationReport:
         """Validate the reasoned graph against the bundled SHACL shapes (closed world)."""
         with self.lock:
-            return validate_graph(self.rdflib_graph(), self.sources)
+            return validate_graph(self.rdflib_graph(), self.sources, self.view())
 
     # --- writing (run-time records) ------------------------------------------------------
     def add_performance_record(

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
@@ -10,61 +9,13 @@ import rdflib
 from rdflib.namespace import SH
 
 from soho.formats import line_of_iri
-from soho.model import Diagnostic, Severity
-from soho.query.view import local_name
+from soho.model import Severity
+from soho.query.view import GraphView, local_name
 from soho.sources import SourceSet
+from soho.validation.report import ValidationReport, Violation
+from soho.validation.structure import structural_violations
 
 HINT = rdflib.Namespace("https://soho-cell.org/shapes/hint#")
-
-
-@dataclass(frozen=True, slots=True)
-class Violation:
-    """One failed constraint: where (focus node, path, file, line), which rule, and the fix."""
-
-    severity: Severity
-    focus: str
-    path: str | None
-    rule: str  # shape name and constraint component, e.g. "FunctionDuration/MinCount"
-    message: str
-    hint: str
-    value: str | None = None
-    file: str | None = None
-    line: int | None = None
-
-    def as_diagnostic(self) -> Diagnostic:
-        """Return the violation as a generic diagnostic."""
-        where = f" ({local_name(self.path)})" if self.path else ""
-        return Diagnostic(
-            self.severity,
-            f"shacl:{self.rule}",
-            f"{local_name(self.focus)}{where}: {self.message}",
-            self.hint,
-            self.focus,
-            self.file,
-            self.line,
-        )
-
-
-@dataclass(frozen=True, slots=True)
-class ValidationReport:
-    """The result of validation; `conforms` is False when any violation (not warning) was found."""
-
-    violations: tuple[Violation, ...]
-
-    @property
-    def conforms(self) -> bool:
-        """Return whether no constraint of severity violation failed."""
-        return not any(v.severity is Severity.ERROR for v in self.violations)
-
-    @property
-    def errors(self) -> tuple[Violation, ...]:
-        """Return the violations of severity violation."""
-        return tuple(v for v in self.violations if v.severity is Severity.ERROR)
-
-    @property
-    def warnings(self) -> tuple[Violation, ...]:
-        """Return the violations of severity warning or info."""
-        return tuple(v for v in self.violations if v.severity is not Severity.ERROR)
 
 
 def shapes_graph() -> rdflib.Graph:
@@ -78,8 +29,13 @@ def shapes_graph() -> rdflib.Graph:
 _SEVERITY = {SH.Violation: Severity.ERROR, SH.Warning: Severity.WARNING, SH.Info: Severity.INFO}
 
 
-def validate_graph(data: rdflib.Graph, sources: SourceSet) -> ValidationReport:
-    """Validate a reasoned data graph; locate each violation in the source files where possible."""
+def validate_graph(
+    data: rdflib.Graph, sources: SourceSet, view: GraphView | None = None
+) -> ValidationReport:
+    """Validate a reasoned data graph; locate each violation in the source files where possible.
+
+    With the graph's `view`, the structural checks of `structure.py` run too.
+    """
     import pyshacl
 
     shapes = shapes_graph()
@@ -95,6 +51,8 @@ def validate_graph(data: rdflib.Graph, sources: SourceSet) -> ValidationReport:
     violations = []
     for result in results.subjects(rdflib.RDF.type, SH.ValidationResult):
         violations.append(_violation(results, shapes, result, sources))
+    if view is not None:
+        violations.extend(structural_violations(view, lambda iri: _locate(iri, sources)))
     violations.sort(
         key=lambda v: (v.severity is not Severity.ERROR, v.file or "", v.line or 0, v.focus, v.rule)
     )

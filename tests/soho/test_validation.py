@@ -26,7 +26,7 @@ def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> No
     report = mini_kb.validate()
     assert report.conforms, report.errors
     # its human functions have no instructions: a warning, not a violation
-    assert {v.rule for v in report.warnings} == {"HumanFunctionInstructions/SPARQL"}
+    assert {v.rule for v in report.warnings} == {"HumanFunctionInstructions/MissingEnglish"}
 
 
 @pytest.mark.parametrize(
@@ -59,13 +59,13 @@ def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> No
         (
             "dul:hasConstituent :f_check .",
             "dul:hasConstituent :f_check , :process .",
-            "DecompositionAcyclic/SPARQL",
-            "process",
+            "DecompositionAcyclic/Cycle",
+            "check",
         ),
         (
             "soho:isFirstTask :mount ;",
             "soho:isFirstTask :mount_h ;",
-            "PrecedenceSiblings/SPARQL",
+            "PrecedenceSiblings/NotSiblings",
             "norm1",
         ),
         (
