@@ -46,6 +46,7 @@ def protective_distance(
     does not approach needs S0 = C + v_h·T_r. `robot_point_speed_mps` (|v|, >= the approach speed)
     sets the stopping time; by default the motion is taken as head-on. Non-finite input gives inf.
     """
+    robot_speed_mps = float(robot_speed_mps)  # numpy scalars would warn on overflow
     if not math.isfinite(robot_speed_mps):
         return math.inf
     approach = max(robot_speed_mps, 0.0)
@@ -70,6 +71,7 @@ def max_relative_speed(separation_m: float, params: SSMParameters) -> float:
 
     A non-finite separation is a sensing fault and gives 0.
     """
+    separation_m = float(separation_m)
     if not math.isfinite(separation_m):
         return 0.0
     excess = separation_m - params.zero_speed_separation_m
@@ -102,6 +104,7 @@ def speed_override(
     infinite input gives 0. With `robot_point_speed_mps` (the point's full nominal speed |v|),
     the stopping time is |v|/a_s and s solves S_p(s·v_rh, s·|v|) = S (module docstring).
     """
+    separation_m, approach_speed_mps = float(separation_m), float(approach_speed_mps)
     if not (math.isfinite(separation_m) and math.isfinite(approach_speed_mps)):
         return 0.0
     if separation_m <= params.intrusion_distance_m:
@@ -119,6 +122,7 @@ def speed_override(
 
 def ramp_limited(previous: float, target: float, elapsed_s: float, params: SSMParameters) -> float:
     """Return the override after `elapsed_s` [s]: decreases at once, increases ramp-limited."""
+    previous, target, elapsed_s = float(previous), float(target), float(elapsed_s)
     if not (math.isfinite(previous) and math.isfinite(target) and math.isfinite(elapsed_s)):
         return 0.0
     ceiling = previous + params.ramp_up_per_s * max(elapsed_s, 0.0)
@@ -130,9 +134,10 @@ def _point_speed(approach_mps: float, robot_point_speed_mps: float | None) -> fl
     # error that must not make the law less conservative.
     if robot_point_speed_mps is None:
         return approach_mps
-    if math.isnan(robot_point_speed_mps):
+    speed = float(robot_point_speed_mps)
+    if math.isnan(speed):
         return math.inf
-    return max(robot_point_speed_mps, approach_mps)
+    return max(speed, approach_mps)
 
 
 def _oblique_override(
