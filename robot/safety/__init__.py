@@ -12,6 +12,7 @@ from robot.safety.law import max_relative_speed, protective_distance, ramp_limit
 from robot.safety.measurement import SeparationMeasurement
 from robot.safety.monitor import MonitorDecision, MonitorReport, MonitorStatus, SpeedMonitor
 from robot.safety.parameters import SSMParameters
+from robot.safety.sensor import SeparationSensor
 
 __all__ = [
     "MonitorDecision",
@@ -21,6 +22,7 @@ __all__ = [
     "SSMParameters",
     "SafetyError",
     "SeparationMeasurement",
+    "SeparationSensor",
     "SeparationSensorError",
     "SpeedMonitor",
     "max_relative_speed",

@@ -28,7 +28,8 @@ def test_batch_override_equals_the_scalar_law_element_by_element(
 ) -> None:
     separation = np.array([p[0] for p in pairs], dtype=np.float64)
     approach = np.array([p[1] for p in pairs], dtype=np.float64)
-    speed = np.abs(approach) * ratio if oblique else None
+    with np.errstate(over="ignore"):  # huge inputs are part of the test
+        speed = np.abs(approach) * ratio if oblique else None
     batch = speed_override_batch(separation, approach, params, robot_point_speed_mps=speed)
     scalar = [
         speed_override(s, v, params, robot_point_speed_mps=None if speed is None else float(w))
