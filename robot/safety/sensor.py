@@ -2,12 +2,14 @@
 
 Distances are between collision GEOMETRY (PyBullet closest points), not between link frame
 origins: the middle of a long link is as visible as its ends. The approach speed is that of the
-robot's witness point, from the link Jacobian at that point.
+robot's witness point: from the link's twist (one batched call) when the sensor sets the joint
+state itself, from the link Jacobian at that point otherwise.
 """
 
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Sequence
 from typing import Any
 
@@ -23,7 +25,7 @@ from robot.safety.parameters import SSMParameters
 _FAR_RANGE_M = 1.0e4
 _MOVABLE_JOINTS = (pybullet.JOINT_REVOLUTE, pybullet.JOINT_PRISMATIC)
 _IDENTITY = (0.0, 0.0, 0.0, 1.0)
-#: One row of pybullet.getClosestPoints (untyped in PyBullet).
+#: One row of pybullet.getClosestPoints or getLinkStates (untyped in PyBullet).
 _ClosestRow = tuple[Any, ...]
 
 
@@ -87,6 +89,7 @@ class SeparationSensor:
         self._params = params if params is not None else SSMParameters()
         self._set_state = set_robot_state
         self._movable = _movable_joints(client_id, robot_body, num_joints)
+        self._moving_links = [link for link in links if link != -1]
 
     @property
     def degrees_of_freedom(self) -> int:
@@ -163,6 +166,7 @@ class SeparationSensor:
                 physicsClientId=client,
             )
         closest = self._closest_rows(self._max_range_m) or self._closest_rows(_FAR_RANGE_M)
+        twists = self._link_twists() if self._set_state and closest else {}
         zeros = [0.0] * len(q)
         pairs = []
         for row in sorted(closest.values(), key=lambda r: float(r[8])):
@@ -171,7 +175,12 @@ class SeparationSensor:
             human_point: Point = (float(row[6][0]), float(row[6][1]), float(row[6][2]))
             # contactNormalOnB points from the worker (B) to the robot (A).
             toward_human = (-float(row[7][0]), -float(row[7][1]), -float(row[7][2]))
-            velocity = self._point_velocity(link, robot_point, q, dq, zeros)
+            if link == -1 or not q:
+                velocity = (0.0, 0.0, 0.0)  # a fixed base
+            elif twists:
+                velocity = _point_velocity_from_twist(twists[link], robot_point)
+            else:
+                velocity = self._point_velocity_from_jacobian(link, robot_point, q, dq, zeros)
             approach = sum(v * n for v, n in zip(velocity, toward_human, strict=True))
             pairs.append(
                 SeparationMeasurement(
@@ -187,6 +196,21 @@ class SeparationSensor:
             )
         return tuple(pairs)
 
+    def _link_twists(self) -> dict[int, _ClosestRow]:
+        # One call for every watched link; valid because the joint velocities were just set to
+        # the nominal ones. Items 0, 6, 7: centre of mass, its linear velocity, angular velocity.
+        moving = self._moving_links
+        if not moving:
+            return {}
+        states = pybullet.getLinkStates(
+            self._robot,
+            moving,
+            computeLinkVelocity=1,
+            computeForwardKinematics=1,
+            physicsClientId=self._client,
+        )
+        return dict(zip(moving, states, strict=True))
+
     def _closest_rows(self, distance_m: float) -> dict[int, _ClosestRow]:
         rows = pybullet.getClosestPoints(
             self._robot, self._human, distance_m, physicsClientId=self._client
@@ -200,11 +224,9 @@ class SeparationSensor:
                     best[link] = row
         return best
 
-    def _point_velocity(
+    def _point_velocity_from_jacobian(
         self, link: int, point: Point, q: list[float], dq: list[float], zeros: list[float]
     ) -> tuple[float, float, float]:
-        if link == -1 or not q:
-            return (0.0, 0.0, 0.0)
         state = pybullet.getLinkState(
             self._robot, link, computeForwardKinematics=1, physicsClientId=self._client
         )
@@ -216,8 +238,17 @@ class SeparationSensor:
         linear, _ = pybullet.calculateJacobian(
             self._robot, link, local, q, dq, zeros, physicsClientId=self._client
         )
-        vx, vy, vz = (sum(j * w for j, w in zip(r, dq, strict=True)) for r in linear)
+        vx, vy, vz = (sum(map(operator.mul, row, dq)) for row in linear)
         return (vx, vy, vz)
+
+
+def _point_velocity_from_twist(state: _ClosestRow, point: Point) -> tuple[float, float, float]:
+    """Return v_com + ω × (point − com) [m/s] from a getLinkStates row with velocities."""
+    cx, cy, cz = state[0]
+    vx, vy, vz = state[6]
+    wx, wy, wz = state[7]
+    rx, ry, rz = point[0] - cx, point[1] - cy, point[2] - cz
+    return (vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx)
 
 
 def _num_joints(client_id: int, body: int, role: str) -> int:

@@ -11,6 +11,7 @@ import pybullet
 import pytest
 
 from robot.safety import (
+    SeparationMeasurement,
     SeparationSensor,
     SeparationSensorError,
     SpeedMonitor,
@@ -158,29 +159,41 @@ def test_a_worker_beyond_max_range_is_still_measured(client: int, tmp_path: Path
 # --- velocity ------------------------------------------------------------------------------------
 
 
-def _distance_of(sensor: SeparationSensor, link: int, q: np.ndarray, dq: np.ndarray) -> float:
-    pairs = {p.robot_link: p for p in sensor.measure_links(list(q), list(dq), 0.0)}
+def _links_at(
+    client: int, arm: int, sensor: SeparationSensor, q: np.ndarray, dq: np.ndarray
+) -> tuple[SeparationMeasurement, ...]:
+    set_joints(client, arm, q)  # needed when the sensor leaves the state alone
+    return sensor.measure_links(list(q), list(dq), 0.0)
+
+
+def _distance_of(
+    client: int, arm: int, sensor: SeparationSensor, *, link: int, q: np.ndarray, dq: np.ndarray
+) -> float:
+    pairs = {p.robot_link: p for p in _links_at(client, arm, sensor, q, dq)}
     return pairs[link].distance_m
 
 
+@pytest.mark.parametrize(
+    "set_robot_state", [True, False], ids=["twist-of-the-set-state", "jacobian"]
+)
 def test_approach_speed_and_point_speed_match_finite_differences(
-    client: int, tmp_path: Path
+    client: int, tmp_path: Path, set_robot_state: bool
 ) -> None:
     arm = load_arm(client, tmp_path, TRACK_ARM)
     worker = add_worker(client, (0.9, 0.8, H + 0.2))
-    sensor = SeparationSensor(client, arm, [0, 1, 2], worker)
+    sensor = SeparationSensor(client, arm, [0, 1, 2], worker, set_robot_state=set_robot_state)
     rng = np.random.default_rng(7)
     h = 1e-3  # s: the state moves by h·dq (PyBullet computes in single precision)
     checked = 0
     for _ in range(12):
         q = np.array([rng.uniform(0.0, 0.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.0, 1.0)])
         dq = rng.uniform(-2.0, 2.0, size=3)
-        for m in sensor.measure_links(list(q), list(dq), 0.0):
+        for m in _links_at(client, arm, sensor, q, dq):
             if m.robot_link == 0 and abs(dq[0]) < 1e-3:
                 continue
             closing = -(
-                _distance_of(sensor, m.robot_link, q + h * dq, dq)
-                - _distance_of(sensor, m.robot_link, q - h * dq, dq)
+                _distance_of(client, arm, sensor, link=m.robot_link, q=q + h * dq, dq=dq)
+                - _distance_of(client, arm, sensor, link=m.robot_link, q=q - h * dq, dq=dq)
             ) / (2 * h)
             assert m.approach_speed_mps == pytest.approx(closing, rel=1e-3, abs=1e-3)
             assert m.robot_point_speed_mps is not None
