@@ -6,7 +6,8 @@ arms) who walks past the robot on a loop from 0.1 m to 2 m away. The robot follo
 sinusoids; every 2 ms of simulated time the worker is moved (not timed), then the timed tick runs:
 `SeparationSensor.measure` (set the joint state, closest points, Jacobian per link, pick the
 governing pair) and `SpeedMonitor.update`. Prints median, p90, p99 and max per tick, the number
-of ticks over the 2 ms budget of a 500 Hz controller, and how often the robot was slowed/stopped.
+of ticks over the 2 ms budget of a 500 Hz controller, the tick's CPU time (what the code costs,
+without the time the OS gave to other processes), and how often the robot was slowed/stopped.
 
     .venv/bin/python bench/ssm.py [--ticks 20000] [--seed 1] [--no-gc]
 """
@@ -138,8 +139,10 @@ def percentile(sorted_values: list[float], fraction: float) -> float:
     return sorted_values[min(len(sorted_values) - 1, int(fraction * len(sorted_values)))]
 
 
-def run(ticks: int, seed: int, *, use_all_pairs: bool) -> tuple[list[float], Counter[str], int]:
-    """Run the loop; return per-tick seconds, statuses and the monitor's overrun count."""
+def run(
+    ticks: int, seed: int, *, use_all_pairs: bool
+) -> tuple[list[float], list[float], Counter[str], int]:
+    """Run the loop; return per-tick wall and CPU seconds, statuses and the overrun count."""
     client = pybullet.connect(pybullet.DIRECT)
     try:
         with tempfile.TemporaryDirectory() as tmp:
@@ -153,6 +156,7 @@ def run(ticks: int, seed: int, *, use_all_pairs: bool) -> tuple[list[float], Cou
         monitor = SpeedMonitor(params)
         motion = robot_motion(seed)
         durations: list[float] = []
+        cpu_times: list[float] = []
         statuses: Counter[str] = Counter()
         warmup = 500
         for k in range(ticks + warmup):
@@ -161,20 +165,22 @@ def run(ticks: int, seed: int, *, use_all_pairs: bool) -> tuple[list[float], Cou
                 worker, worker_position(t), (0, 0, 0, 1), physicsClientId=client
             )
             q, dq = motion(t)
-            start = time.perf_counter()
+            cpu_start, start = time.thread_time(), time.perf_counter()
             if use_all_pairs:
                 monitor.update(t, sensor.measure_links(q, dq, t))
             else:
                 monitor.update(t, sensor.measure(q, dq, t))
             elapsed = time.perf_counter() - start
+            cpu = time.thread_time() - cpu_start
             if elapsed > BUDGET_S:
                 monitor.report_overrun(t)
             if k >= warmup:
                 durations.append(elapsed)
+                cpu_times.append(cpu)
                 decision = monitor.last_decision
                 assert decision is not None
                 statuses[decision.status.value] += 1
-        return durations, statuses, monitor.report().overruns
+        return durations, cpu_times, statuses, monitor.report().overruns
     finally:
         pybullet.disconnect(physicsClientId=client)
 
@@ -193,13 +199,15 @@ def main() -> None:
         f"seed {args.seed}, {args.ticks} ticks at 500 Hz of simulated time"
     )
     print(
-        "| variant | median µs | p90 µs | p99 µs | max µs | ticks > 2 ms | free | limited "
-        "| stopped |"
+        "| variant | median µs | p90 µs | p99 µs | max µs | ticks > 2 ms | CPU median µs "
+        "| CPU p99 µs | free | limited | stopped |"
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for label, all_pairs in (("measure() + update", False), ("measure_links() + update", True)):
-        durations, statuses, overruns = run(args.ticks, args.seed, use_all_pairs=all_pairs)
-        ordered = sorted(durations)
+        durations, cpu_times, statuses, overruns = run(
+            args.ticks, args.seed, use_all_pairs=all_pairs
+        )
+        ordered, cpu = sorted(durations), sorted(cpu_times)
         free, limited, stopped = (
             f"{100 * statuses[status.value] / len(durations):.0f}%"
             for status in (
@@ -211,7 +219,8 @@ def main() -> None:
         print(
             f"| {label} | {statistics.median(ordered) * 1e6:.1f} "
             f"| {percentile(ordered, 0.90) * 1e6:.1f} | {percentile(ordered, 0.99) * 1e6:.1f} "
-            f"| {ordered[-1] * 1e6:.0f} | {overruns} | {free} | {limited} | {stopped} |"
+            f"| {ordered[-1] * 1e6:.0f} | {overruns} | {statistics.median(cpu) * 1e6:.1f} "
+            f"| {percentile(cpu, 0.99) * 1e6:.1f} | {free} | {limited} | {stopped} |"
         )
 
 
