@@ -27,6 +27,8 @@ _MOVABLE_JOINTS = (pybullet.JOINT_REVOLUTE, pybullet.JOINT_PRISMATIC)
 _IDENTITY = (0.0, 0.0, 0.0, 1.0)
 #: One row of pybullet.getClosestPoints or getLinkStates (untyped in PyBullet).
 _ClosestRow = tuple[Any, ...]
+#: A watched link's closest pair: distance [m], approach speed [m/s], point speed [m/s], the row.
+_Pair = tuple[float, float, float, _ClosestRow]
 
 
 class SeparationSensor:
@@ -111,21 +113,22 @@ class SeparationSensor:
         s·v_rh is the commanded approach speed. The governing pair is the (link, worker part) pair
         with the lowest speed override under the sensor's `params`; among equal ones, the closest.
         """
-        pairs = self.measure_links(joint_positions, joint_velocities, time_s)
+        pairs = self._checked_pairs(joint_positions, joint_velocities)
         if not pairs:
             return None
-        governing = pairs[0]
-        lowest = math.inf
-        for pair in pairs:  # sorted by distance, so the first of equal overrides is the closest
-            s = speed_override(
-                pair.distance_m,
-                pair.approach_speed_mps,
-                self._params,
-                robot_point_speed_mps=pair.robot_point_speed_mps,
-            )
+        params, intrusion = self._params, self._params.intrusion_distance_m
+        governing, lowest = pairs[0], math.inf
+        for pair in pairs:  # closest first, so the first of equal overrides is the closest
+            distance, approach, speed, _ = pair
+            if -math.inf < approach <= 0.0 and intrusion < distance < math.inf:
+                s = 1.0  # the law's rule for a point that does not approach, without the call
+            else:
+                s = speed_override(distance, approach, params, robot_point_speed_mps=speed)
             if s < lowest:
                 governing, lowest = pair, s
-        return governing
+                if s <= 0.0:
+                    break  # nothing farther can govern a stop at a closer pair
+        return _measurement(governing, time_s)
 
     def measure_links(
         self, joint_positions: Sequence[float], joint_velocities: Sequence[float], time_s: float
@@ -135,6 +138,12 @@ class SeparationSensor:
         Arguments as `measure`. Empty when the worker cannot be measured (non-finite joint
         values, a body missing from the simulation, a worker without collision geometry).
         """
+        pairs = self._checked_pairs(joint_positions, joint_velocities)
+        return tuple(_measurement(pair, time_s) for pair in pairs)
+
+    def _checked_pairs(
+        self, joint_positions: Sequence[float], joint_velocities: Sequence[float]
+    ) -> list[_Pair]:
         q = [float(x) for x in joint_positions]
         dq = [float(x) for x in joint_velocities]
         dof = len(self._movable)
@@ -145,17 +154,15 @@ class SeparationSensor:
                 "revolute or prismatic joint, in joint-index order."
             )
         if not all(math.isfinite(x) for x in q) or not all(math.isfinite(x) for x in dq):
-            return ()
+            return []
         try:
-            return self._measure(q, dq, time_s)
+            return self._pairs(q, dq)
         except pybullet.error:
             # The simulation lost a body or the connection: the worker is unobserved, which the
             # monitor turns into a stop.
-            return ()
+            return []
 
-    def _measure(
-        self, q: list[float], dq: list[float], time_s: float
-    ) -> tuple[SeparationMeasurement, ...]:
+    def _pairs(self, q: list[float], dq: list[float]) -> list[_Pair]:
         client, robot = self._client, self._robot
         if self._set_state and q:
             pybullet.resetJointStatesMultiDof(
@@ -168,33 +175,19 @@ class SeparationSensor:
         closest = self._closest_rows(self._max_range_m) or self._closest_rows(_FAR_RANGE_M)
         twists = self._link_twists() if self._set_state and closest else {}
         zeros = [0.0] * len(q)
-        pairs = []
-        for row in sorted(closest.values(), key=lambda r: float(r[8])):
-            link = int(row[3])
-            robot_point: Point = (float(row[5][0]), float(row[5][1]), float(row[5][2]))
-            human_point: Point = (float(row[6][0]), float(row[6][1]), float(row[6][2]))
-            # contactNormalOnB points from the worker (B) to the robot (A).
-            toward_human = (-float(row[7][0]), -float(row[7][1]), -float(row[7][2]))
+        pairs: list[_Pair] = []
+        for link, row in closest.items():
             if link == -1 or not q:
-                velocity = (0.0, 0.0, 0.0)  # a fixed base
+                vx = vy = vz = 0.0  # a fixed base
             elif twists:
-                velocity = _point_velocity_from_twist(twists[link], robot_point)
+                vx, vy, vz = _point_velocity_from_twist(twists[link], row[5])
             else:
-                velocity = self._point_velocity_from_jacobian(link, robot_point, q, dq, zeros)
-            approach = sum(v * n for v, n in zip(velocity, toward_human, strict=True))
-            pairs.append(
-                SeparationMeasurement(
-                    distance_m=float(row[8]),
-                    approach_speed_mps=approach,
-                    robot_point=robot_point,
-                    human_point=human_point,
-                    robot_link=link,
-                    human_part=int(row[4]),
-                    time_s=time_s,
-                    robot_point_speed_mps=math.sqrt(sum(v * v for v in velocity)),
-                )
-            )
-        return tuple(pairs)
+                vx, vy, vz = self._point_velocity_from_jacobian(link, row[5], q, dq, zeros)
+            nx, ny, nz = row[7]  # contactNormalOnB: from the worker (B) toward the robot (A)
+            approach = -(vx * nx + vy * ny + vz * nz)
+            pairs.append((row[8], approach, math.sqrt(vx * vx + vy * vy + vz * vz), row))
+        pairs.sort(key=_distance_of_pair)
+        return pairs
 
     def _link_twists(self) -> dict[int, _ClosestRow]:
         # One call for every watched link; valid because the joint velocities were just set to
@@ -215,13 +208,12 @@ class SeparationSensor:
         rows = pybullet.getClosestPoints(
             self._robot, self._human, distance_m, physicsClientId=self._client
         )
+        watched = self._link_set
         best: dict[int, _ClosestRow] = {}
         for row in rows or ():
             link = row[3]
-            if link in self._link_set:
-                known = best.get(link)
-                if known is None or row[8] < known[8]:
-                    best[link] = row
+            if link in watched and (link not in best or row[8] < best[link][8]):
+                best[link] = row
         return best
 
     def _point_velocity_from_jacobian(
@@ -240,6 +232,24 @@ class SeparationSensor:
         )
         vx, vy, vz = (sum(map(operator.mul, row, dq)) for row in linear)
         return (vx, vy, vz)
+
+
+def _distance_of_pair(pair: _Pair) -> float:
+    return pair[0]
+
+
+def _measurement(pair: _Pair, time_s: float) -> SeparationMeasurement:
+    distance, approach, speed, row = pair
+    return SeparationMeasurement(
+        distance_m=distance,
+        approach_speed_mps=approach,
+        robot_point=row[5],
+        human_point=row[6],
+        robot_link=row[3],
+        human_part=row[4],
+        time_s=time_s,
+        robot_point_speed_mps=speed,
+    )
 
 
 def _point_velocity_from_twist(state: _ClosestRow, point: Point) -> tuple[float, float, float]:

@@ -206,6 +206,11 @@ def test_approach_speed_and_point_speed_match_finite_differences(
             )
             assert m.robot_point_speed_mps >= abs(m.approach_speed_mps) - 1e-12
             checked += 1
+        # measure()'s short cuts pick the same pair as the monitor does from all pairs.
+        pairs = _links_at(client, arm, sensor, q, dq)
+        assert sensor.measure(list(q), list(dq), 0.0) == (
+            SpeedMonitor(PARAMS).evaluate(0.0, pairs).measurement
+        )
     assert checked >= 30
 
 
