@@ -28,6 +28,7 @@ def structural_violations(view: GraphView, locate: Locator) -> Iterator[Violatio
         focus: str,
         message: str,
         hint: str,
+        *,
         path: str | None = None,
         value: str | None = None,
     ) -> Violation:
