@@ -47,7 +47,7 @@ def _schema(name: SchemaName) -> dict[str, Any]:
 @cache
 def _validator(location: SchemaLocation) -> Draft202012Validator:
     # jsonschema is imported on first use: importing the IR should not pay for it (~50 ms).
-    from jsonschema import Draft202012Validator  # noqa: PLC0415
+    from jsonschema import Draft202012Validator
 
     schema = _schema(location.schema)
     definitions = schema["$defs"]
@@ -87,7 +87,7 @@ def validate(
     line: int | None = None,
 ) -> None:
     """Raise DomainFormatError (path, JSON path, fix) if `document` does not match the schema."""
-    from jsonschema.exceptions import best_match  # noqa: PLC0415
+    from jsonschema.exceptions import best_match
 
     error = best_match(_validator(location).iter_errors(document))
     if error is None:
