@@ -6,7 +6,10 @@ For each ontology it prints:
 - cold, cache empty: a new process loads, reasons (starts Java) and extracts the typed knowledge;
 - cold, cache hit: the same in a new process with the reasoning cached (no Java), wall time of the
   whole process including interpreter start-up;
-- warm extraction: in one process, rebuilding the typed knowledge after a write (index + queries);
+- write: appending one performance record (quadstore + live index);
+- warm full extraction: every typed answer rebuilt from the reasoned graph (after reasoning or an
+  expertise change);
+- warm extraction after a write: what `knowledge()` costs after a record (one profile re-read);
 - warm lookup: a typed query on the extracted knowledge (a worker's statistics for a function).
 Figures are medians over the repeats.
 """
@@ -91,6 +94,12 @@ def bench(path: Path, repeats: int) -> None:
             knowledge = kb.knowledge()
             extraction.append(time.perf_counter() - middle)
             writes.append(middle - start)
+        full = []
+        for _ in range(repeats * 4):
+            kb._knowledge = None  # as after reasoning or an expertise change
+            start = time.perf_counter()
+            kb.knowledge()
+            full.append(time.perf_counter() - start)
         lookups = []
         for _ in range(repeats * 100):
             start = time.perf_counter()
@@ -98,6 +107,8 @@ def bench(path: Path, repeats: int) -> None:
             lookups.append(time.perf_counter() - start)
         write_ms = statistics.median(writes) * 1e3
         print(f"  write one performance record:           {write_ms:7.2f} ms")
+        full_ms = statistics.median(full) * 1e3
+        print(f"  warm full extraction (all answers):     {full_ms:7.2f} ms")
         extract_ms = statistics.median(extraction) * 1e3
         print(
             f"  warm extraction after a write:          {extract_ms:7.2f} ms"

@@ -32,7 +32,7 @@ from soho.model import (
     ReasonerInfo,
     Severity,
 )
-from soho.query.extract import extract_knowledge
+from soho.query.extract import extract_knowledge, refresh_workers
 from soho.query.view import (
     DL_GRAPH,
     RECORDS_GRAPH,
@@ -116,6 +116,7 @@ class KnowledgeBase:
         self._reasoner: ReasonerInfo | None = None
         self._index: TripleIndex | None = None
         self._knowledge: CellKnowledge | None = None
+        self._stale_workers: set[Iri] = set()  # profiles to re-read after run-time writes
 
     # --- construction --------------------------------------------------------------------
     @classmethod
@@ -321,6 +322,12 @@ class KnowledgeBase:
                 view = self.view()
                 assert self._reasoner is not None
                 self._knowledge = extract_knowledge(view, self._reasoner, self._diagnostics)
+            elif self._stale_workers:
+                # A record or a preference changes one profile only: re-read just those.
+                self._knowledge = refresh_workers(
+                    self._knowledge, self.view(), frozenset(self._stale_workers)
+                )
+            self._stale_workers.clear()
             return self._knowledge
 
     def rdflib_graph(self, *, include_inferred: bool = True) -> rdflib.Graph:
@@ -370,7 +377,7 @@ class KnowledgeBase:
             ]
             if accuracy is not None:
                 triples.append((record, SOHO.hasAccuracy, _decimal(accuracy)))
-            self._write_records(triples)
+            self._write_records(triples, worker=worker)
             return record
 
     def set_preferences(self, worker: Iri, preferences: Preferences) -> None:
@@ -398,7 +405,9 @@ class KnowledgeBase:
                 for m in preferences.modalities
             ]
             self._write_records(
-                triples, replacing=(worker, {*single, SOHO.usesDevice, SOHO.prefersModality})
+                triples,
+                worker=worker,
+                replacing=(worker, {*single, SOHO.usesDevice, SOHO.prefersModality}),
             )
 
     def set_expertise(self, worker: Iri, level: Expertise) -> None:
@@ -424,6 +433,7 @@ class KnowledgeBase:
         self,
         triples: Sequence[tuple[str, str, str | LiteralValue]],
         *,
+        worker: Iri | None = None,
         replacing: tuple[str, set[str]] | None = None,
     ) -> None:
         """Write run-time triples to the world and to the live index, committed when stored."""
@@ -443,7 +453,10 @@ class KnowledgeBase:
                     self._index.add_literal(s, p, o, graph)
                 else:
                     self._index.add_object(s, p, o, graph)
-        self._knowledge = None
+        if worker is not None and self._knowledge is not None:
+            self._stale_workers.add(worker)
+        else:
+            self._knowledge = None
         self._save()
 
     def _require_worker(self, worker: Iri) -> None:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import math
 import re
-import statistics
 from collections.abc import Iterable
+from dataclasses import replace
 from typing import TypeVar
 
 from soho.model import (
@@ -86,6 +86,14 @@ def extract_knowledge(
         reasoner=reasoner,
         diagnostics=tuple(notes),
     )
+
+
+def refresh_workers(
+    knowledge: CellKnowledge, view: GraphView, workers: frozenset[Term]
+) -> CellKnowledge:
+    """Return `knowledge` with the profiles of `workers` re-read from `view`."""
+    profiles = tuple(_worker(view, w.iri) if w.iri in workers else w for w in knowledge.workers)
+    return replace(knowledge, workers=profiles)
 
 
 def _goal(view: GraphView, goal: Term) -> Goal:
@@ -395,15 +403,12 @@ def function_statistics(records: Iterable[PerformanceRecord]) -> tuple[FunctionS
         durations = [r.duration for r in all_records if r.outcome == "success"]
         if not durations:
             continue
-        std = statistics.stdev(durations) if len(durations) > 1 else 0.0
+        # Plain float arithmetic: statistics.stdev is exact (Fractions) and 20x slower here.
+        count = len(durations)
+        mean = math.fsum(durations) / count
+        variance = math.fsum((d - mean) ** 2 for d in durations) / (count - 1) if count > 1 else 0
         result.append(
-            FunctionStatistics(
-                function,
-                len(durations),
-                statistics.fmean(durations),
-                std,
-                len(durations) / len(all_records),
-            )
+            FunctionStatistics(function, count, mean, math.sqrt(variance), count / len(all_records))
         )
     return tuple(result)
 
