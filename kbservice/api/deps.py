@@ -1,0 +1,87 @@
+"""Dependencies of the routes: the service, the authenticated user, role checks."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Annotated
+
+from fastapi import Depends, Request
+from fastapi.security import APIKeyCookie, HTTPAuthorizationCredentials, HTTPBearer
+
+from kbservice.auth import Role, User
+from kbservice.errors import ForbiddenError, UnauthorizedError
+from kbservice.service import CellService
+
+TOKEN_COOKIE = "soho_token"
+
+_bearer = HTTPBearer(
+    auto_error=False,
+    description="the token from POST /api/auth/login, as `Authorization: Bearer <token>`",
+)
+_cookie = APIKeyCookie(
+    name=TOKEN_COOKIE,
+    auto_error=False,
+    description="the same token as an HttpOnly cookie (browsers, SSE and WebSocket)",
+)
+
+
+def get_service(request: Request) -> CellService:
+    """Return the app's service."""
+    service: CellService = request.app.state.service
+    return service
+
+
+ServiceDep = Annotated[CellService, Depends(get_service)]
+
+
+def request_token(
+    bearer: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
+    cookie: Annotated[str | None, Depends(_cookie)],
+) -> str | None:
+    """Return the session token from the Authorization header or the cookie."""
+    if bearer is not None and bearer.credentials:
+        return bearer.credentials
+    return cookie or None
+
+
+TokenDep = Annotated[str | None, Depends(request_token)]
+
+
+def authenticate(service: CellService, token: str | None) -> User:
+    """Return the user of `token`; UnauthorizedError without a valid one."""
+    if not token:
+        raise UnauthorizedError(
+            "this route needs a session token",
+            code="not-authenticated",
+            hint="log in (POST /api/auth/login) and send `Authorization: Bearer <token>`",
+        )
+    return service.tokens.authenticate(token)
+
+
+def current_user(service: ServiceDep, token: TokenDep) -> User:
+    """Return the authenticated user."""
+    return authenticate(service, token)
+
+
+CurrentUser = Annotated[User, Depends(current_user)]
+
+
+def require_role(*roles: Role) -> Callable[[User], User]:
+    """Return a dependency that admits only users with one of `roles`."""
+    names = " or ".join(r.value for r in roles)
+
+    def check(user: CurrentUser) -> User:
+        if user.role not in roles:
+            raise ForbiddenError(
+                f"user {user.username!r} ({user.role.value}) may not do this: it needs the "
+                f"role {names}",
+                hint=f"log in as a user with the role {names}",
+            )
+        return user
+
+    return check
+
+
+def client_address(request: Request) -> str:
+    """Return the client's address (for the login throttle)."""
+    return request.client.host if request.client else "unknown"

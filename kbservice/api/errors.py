@@ -1,0 +1,182 @@
+"""The one error edge of the HTTP API: every failure becomes `{"error", "detail", "hint"}`.
+
+Our errors carry their status; the knowledge base's, the compiler's and the planner's are mapped
+by type; request validation errors get the same shape (with the offending fields); anything else
+is a 500 with an incident id in the body and the traceback only in the server's log.
+"""
+
+from __future__ import annotations
+
+import logging
+import uuid
+from collections.abc import Mapping
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+import soho
+from kbservice.api.schemas.common import ErrorBody
+from kbservice.errors import RateLimitedError, ServiceError, UnauthorizedError
+
+_LOG = logging.getLogger("kbservice.api")
+
+#: Documented on routes: `responses=errors(401, 403, …)`.
+_DESCRIPTIONS = {
+    400: "the request cannot be carried out as asked",
+    401: "no valid session token",
+    403: "the user's role does not allow this",
+    404: "no such entity",
+    409: "conflicts with the current state",
+    422: "invalid input",
+    429: "too many attempts",
+    503: "the knowledge base is not ready",
+}
+
+
+def errors(*statuses: int) -> dict[int | str, dict[str, Any]]:
+    """Return OpenAPI `responses` for these error statuses (422 and 503 always included)."""
+    return {
+        status: {"model": ErrorBody, "description": _DESCRIPTIONS[status]}
+        for status in sorted({*statuses, 422, 503})
+    }
+
+
+def body(
+    code: str, detail: str, hint: str, extra: Mapping[str, object] | None = None
+) -> dict[str, object]:
+    """Return the error body."""
+    return {"error": code, "detail": detail, "hint": hint, **(extra or {})}
+
+
+def error_response(
+    status: int,
+    code: str,
+    detail: str,
+    hint: str,
+    *,
+    extra: Mapping[str, object] | None = None,
+    headers: Mapping[str, str] | None = None,
+) -> JSONResponse:
+    """Return a JSON error response."""
+    return JSONResponse(
+        status_code=status, content=body(code, detail, hint, extra), headers=dict(headers or {})
+    )
+
+
+def service_error_response(error: ServiceError) -> JSONResponse:
+    """Return the response for one of our errors."""
+    headers: dict[str, str] = {}
+    if isinstance(error, RateLimitedError):
+        headers["Retry-After"] = str(max(1, round(error.retry_after_s)))
+    if isinstance(error, UnauthorizedError):
+        headers["WWW-Authenticate"] = "Bearer"
+    if error.status == 503:
+        headers["Retry-After"] = "5"
+    return error_response(
+        error.status, error.code, error.detail, error.hint, extra=error.extra(), headers=headers
+    )
+
+
+def _soho_error(error: soho.SohoError) -> tuple[int, str]:
+    if isinstance(error, soho.QueryError):
+        return 404, "not-found"
+    if isinstance(error, soho.ReasonerError):
+        return 503, "reasoner-unavailable"
+    return 422, "knowledge-error"
+
+
+def _kebab(name: str) -> str:
+    out = []
+    for i, char in enumerate(name):
+        if char.isupper() and i:
+            out.append("-")
+        out.append(char.lower())
+    return "".join(out)
+
+
+def _field(location: tuple[Any, ...] | list[Any]) -> str:
+    return ".".join(str(part) for part in location)
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    """Register the handlers on `app`."""
+
+    @app.exception_handler(ServiceError)
+    async def _service(request: Request, error: ServiceError) -> JSONResponse:
+        return service_error_response(error)
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request: Request, error: RequestValidationError) -> JSONResponse:
+        problems = [
+            {"field": _field(e.get("loc", ())), "message": str(e.get("msg", "")), "type": e["type"]}
+            for e in error.errors()
+        ]
+        detail = "; ".join(f"{p['field']}: {p['message']}" for p in problems[:5])
+        return error_response(
+            422,
+            "invalid-request",
+            detail or "the request is not valid",
+            "correct the fields named (the OpenAPI document at /api/openapi.json describes each)",
+            extra={"fields": problems},
+        )
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(request: Request, error: StarletteHTTPException) -> JSONResponse:
+        codes = {404: "no-such-route", 405: "method-not-allowed"}
+        hints = {
+            404: "the API lives under /api; GET /api/docs lists every route",
+            405: "GET /api/docs lists the methods of every route",
+        }
+        return error_response(
+            error.status_code,
+            codes.get(error.status_code, "http-error"),
+            str(error.detail),
+            hints.get(error.status_code, ""),
+            headers=getattr(error, "headers", None),
+        )
+
+    @app.exception_handler(soho.SohoError)
+    async def _soho(request: Request, error: soho.SohoError) -> JSONResponse:
+        status, code = _soho_error(error)
+        return error_response(status, code, error.message, error.hint)
+
+    from planner.domain import DomainError
+
+    @app.exception_handler(DomainError)
+    async def _domain(request: Request, error: DomainError) -> JSONResponse:
+        return error_response(422, "domain-error", str(error), getattr(error, "hint", ""))
+
+    for compile_error in _compile_errors():
+
+        @app.exception_handler(compile_error)
+        async def _compile(request: Request, error: Exception) -> JSONResponse:
+            code = "compile-" + _kebab(type(error).__name__.removesuffix("Error"))
+            return error_response(
+                422,
+                code,
+                getattr(error, "reason", str(error)),
+                getattr(error, "hint", ""),
+                extra={"iris": list(getattr(error, "iris", ()))},
+            )
+
+    @app.exception_handler(Exception)
+    async def _other(request: Request, error: Exception) -> JSONResponse:
+        # Starlette re-raises after this response, so the server log gets the traceback.
+        incident = uuid.uuid4().hex[:12]
+        _LOG.error("internal error %s on %s %s", incident, request.method, request.url.path)
+        return error_response(
+            500,
+            "internal-error",
+            f"an internal error occurred (incident {incident})",
+            "this is a bug in soho-cell; report it with the incident id from the server log",
+        )
+
+
+def _compile_errors() -> list[type[Exception]]:
+    import importlib
+
+    error = getattr(importlib.import_module("compiler"), "CompileError", None)
+    return [error] if isinstance(error, type) and issubclass(error, Exception) else []

@@ -1,0 +1,108 @@
+"""Who may touch a worker's data, and the audit trail of every attempt.
+
+Workers see and change only their own data; supervisors read everyone's (but never change a
+worker's preferences); integrators may compile and plan for any worker (to check the cell's
+model) but not read profiles or performance. Every decision, allowed or denied, is audited.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+
+from kbservice.auth.users import Role, User
+from kbservice.errors import ForbiddenError
+from kbservice.store.audit import AuditLog, AuditOutcome
+
+
+class WorkerAction(StrEnum):
+    """Accesses to a worker's data."""
+
+    READ_PROFILE = "read-profile"
+    READ_PERFORMANCE = "read-performance"
+    UPDATE_PREFERENCES = "update-preferences"
+    LIST_WORKERS = "list-workers"
+    READ_MATRIX = "read-performance-matrix"
+    COMPILE = "compile"
+    PLAN = "plan"
+    START_SESSION = "start-session"
+    READ_SESSION = "read-session"
+    STOP_SESSION = "stop-session"
+    TASK_FEEDBACK = "task-feedback"
+    RECORD_PERFORMANCE = "record-performance"
+
+
+_SELF_OR_SUPERVISOR = frozenset(
+    {
+        WorkerAction.READ_PROFILE,
+        WorkerAction.READ_PERFORMANCE,
+        WorkerAction.START_SESSION,
+        WorkerAction.READ_SESSION,
+        WorkerAction.STOP_SESSION,
+        WorkerAction.TASK_FEEDBACK,
+    }
+)
+_SUPERVISOR_ONLY = frozenset({WorkerAction.LIST_WORKERS, WorkerAction.READ_MATRIX})
+
+
+def may(user: User, action: WorkerAction, worker_iri: str | None) -> bool:
+    """Return whether `user` may do `action` on the data of `worker_iri` (None: all workers)."""
+    own = worker_iri is not None and user.worker_iri == worker_iri
+    if action in _SUPERVISOR_ONLY:
+        return user.role is Role.SUPERVISOR
+    if action is WorkerAction.UPDATE_PREFERENCES:
+        return own
+    if action in _SELF_OR_SUPERVISOR:
+        return own or user.role is Role.SUPERVISOR
+    if action in (WorkerAction.COMPILE, WorkerAction.PLAN):
+        return own or user.role in (Role.SUPERVISOR, Role.INTEGRATOR)
+    return False  # RECORD_PERFORMANCE: only the service itself, from task feedback
+
+
+class Guard:
+    """Check a user's access to worker data and audit the decision before it takes effect."""
+
+    def __init__(self, audit: AuditLog) -> None:
+        self._audit = audit
+
+    def check(
+        self, user: User, action: WorkerAction, worker_iri: str | None, *, detail: str = ""
+    ) -> None:
+        """Audit the access and raise ForbiddenError if it is not allowed."""
+        allowed = may(user, action, worker_iri)
+        self._audit.record(
+            actor=user.username,
+            role=user.role.value,
+            action=action.value,
+            subject=worker_iri or "*",
+            outcome=AuditOutcome.ALLOWED if allowed else AuditOutcome.DENIED,
+            detail=detail,
+        )
+        if not allowed:
+            whose = f"worker {_local(worker_iri)}" if worker_iri else "all workers"
+            raise ForbiddenError(
+                f"user {user.username!r} ({user.role.value}) is not allowed "
+                f"'{action.value}' for {whose}",
+                hint=_hint(action),
+            )
+
+    def record(
+        self, *, actor: str, role: str, action: WorkerAction, worker_iri: str, detail: str = ""
+    ) -> None:
+        """Audit an access the service makes on a worker's behalf (e.g. a performance record)."""
+        self._audit.record(
+            actor=actor, role=role, action=action.value, subject=worker_iri, detail=detail
+        )
+
+
+def _local(iri: str) -> str:
+    return iri.rsplit("#", 1)[-1].rsplit("/", 1)[-1]
+
+
+def _hint(action: WorkerAction) -> str:
+    if action is WorkerAction.UPDATE_PREFERENCES:
+        return "only the worker changes their own preferences: log in as that worker"
+    if action in _SUPERVISOR_ONLY:
+        return "log in as a supervisor"
+    if action in (WorkerAction.COMPILE, WorkerAction.PLAN):
+        return "workers compile for themselves; supervisors and integrators for anyone"
+    return "a worker reads only their own data; supervisors read everyone's"

@@ -1,0 +1,110 @@
+"""The cell service's parts, built from settings and wired together (no HTTP here).
+
+`create_app` wraps one `CellService` in FastAPI; tests and the CLI can use it directly.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import threading
+import time
+from collections.abc import Callable
+
+from kbservice.auth import LoginThrottle, TokenStore, UserStore
+from kbservice.auth.demo import DemoWorker, create_demo_users, demo_users_banner
+from kbservice.auth.policy import Guard
+from kbservice.cell.knowledge import CellKnowledgeBase, LoadState, UploadOutcome
+from kbservice.errors import InvalidOntologyError
+from kbservice.settings import Settings
+from kbservice.store.audit import AuditLog
+from kbservice.store.database import Database
+
+_LOG = logging.getLogger(__name__)
+
+
+def _print_to_console(text: str) -> None:
+    # Deliberately not through `logging`: one-time passwords must never reach a log file.
+    print(text, file=sys.stderr, flush=True)
+
+
+class CellService:
+    """Records, authentication, the knowledge base and (later) sessions of one cell."""
+
+    def __init__(
+        self,
+        settings: Settings,
+        *,
+        announce: Callable[[str], None] = _print_to_console,
+        now: Callable[[], float] = time.time,
+    ) -> None:
+        self.settings = settings
+        self._announce = announce
+        settings.data_dir.mkdir(parents=True, exist_ok=True)
+        self.database = Database(settings.records_db, synchronous=settings.synchronous)
+        self.users = UserStore(
+            self.database,
+            max_failures=settings.login_max_failures,
+            lockout_s=settings.lockout_s,
+            now=now,
+        )
+        self.tokens = TokenStore(self.database, self.users, ttl_s=settings.token_ttl_s, now=now)
+        self.throttle = LoginThrottle(settings.login_attempts_per_minute)
+        self.audit = AuditLog(self.database)
+        self.guard = Guard(self.audit)
+        self.knowledge = CellKnowledgeBase(settings)
+        self._started = threading.Event()
+        self._ready = threading.Event()
+        self._loader: threading.Thread | None = None
+
+    def start(self, *, background: bool = True) -> None:
+        """Load the knowledge base (on a thread unless told otherwise), then the demo users."""
+        if self._started.is_set():
+            return
+        self._started.set()
+        if background:
+            self._loader = threading.Thread(target=self._start, name="cell-start", daemon=True)
+            self._loader.start()
+        else:
+            self._start()
+
+    def _start(self) -> None:
+        self.knowledge.load()
+        if self.knowledge.state is LoadState.READY and self.settings.demo_users:
+            workers = [DemoWorker(w.iri, w.name) for w in self.knowledge.knowledge().workers]
+            created = create_demo_users(self.users, workers)
+            if created:
+                self._announce(demo_users_banner(created))
+        self._ready.set()
+
+    def replace_ontology(self, data: bytes, *, filename: str, by: str) -> UploadOutcome:
+        """Validate and serve an uploaded ontology (see `CellKnowledgeBase.replace`)."""
+        _LOG.info("ontology upload by %s: %s (%d bytes)", by, filename, len(data))
+        try:
+            outcome = self.knowledge.replace(data, filename=filename, busy=self._busy)
+        except InvalidOntologyError as error:
+            _LOG.info("ontology upload by %s rejected: %s", by, error.detail)
+            raise
+        _LOG.info("ontology upload by %s accepted: now serving %s", by, filename)
+        return outcome
+
+    def _busy(self) -> str | None:
+        return None
+
+    @property
+    def ready(self) -> bool:
+        """Return whether start-up finished with the knowledge base loaded."""
+        return self._ready.is_set() and self.knowledge.state is LoadState.READY
+
+    def wait_ready(self, timeout_s: float | None = None) -> bool:
+        """Wait for start-up to finish; return whether the service is ready."""
+        self._ready.wait(timeout_s)
+        return self.ready
+
+    def close(self) -> None:
+        """Close the knowledge base and the records (after start-up finished)."""
+        if self._loader is not None:
+            self._loader.join()
+        self.knowledge.close()
+        self.database.close()
+        _LOG.info("cell service closed")

@@ -1,0 +1,85 @@
+"""The audit log: every read or write of a worker's data, allowed or denied, with who and when."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from enum import StrEnum
+
+from kbservice.store.database import Database
+
+
+class AuditOutcome(StrEnum):
+    """Whether the access was carried out."""
+
+    ALLOWED = "allowed"
+    DENIED = "denied"
+
+
+@dataclass(frozen=True, slots=True)
+class AuditEntry:
+    """One access: `actor` (user name) with `role` did `action` on `subject` (a worker IRI)."""
+
+    id: int
+    at: str
+    actor: str
+    role: str
+    action: str
+    subject: str
+    outcome: AuditOutcome
+    detail: str
+
+
+class AuditLog:
+    """Append-only; each entry is committed before the access it records is answered."""
+
+    def __init__(self, database: Database) -> None:
+        self._db = database
+
+    def record(
+        self,
+        *,
+        actor: str,
+        role: str,
+        action: str,
+        subject: str,
+        outcome: AuditOutcome = AuditOutcome.ALLOWED,
+        detail: str = "",
+    ) -> None:
+        """Append one entry (never a secret: callers pass names, IRIs and counts only)."""
+        self._db.execute(
+            "INSERT INTO audit (at, actor, role, action, subject, outcome, detail) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?)",
+            (
+                datetime.now(UTC).isoformat(timespec="milliseconds"),
+                actor,
+                role,
+                action,
+                subject,
+                outcome.value,
+                detail,
+            ),
+        )
+
+    def entries(
+        self, *, subject: str | None = None, after_id: int = 0, limit: int = 100
+    ) -> list[AuditEntry]:
+        """Return entries after `after_id`, oldest first, optionally about one subject."""
+        where = "id > ?" + (" AND subject = ?" if subject else "")
+        parameters: tuple[object, ...] = (after_id, subject) if subject else (after_id,)
+        rows = self._db.fetch_all(
+            f"SELECT * FROM audit WHERE {where} ORDER BY id LIMIT ?", (*parameters, limit)
+        )
+        return [
+            AuditEntry(
+                id=int(r["id"]),
+                at=str(r["at"]),
+                actor=str(r["actor"]),
+                role=str(r["role"]),
+                action=str(r["action"]),
+                subject=str(r["subject"]),
+                outcome=AuditOutcome(r["outcome"]),
+                detail=str(r["detail"]),
+            )
+            for r in rows
+        ]

@@ -1,0 +1,177 @@
+"""The operational records' SQLite database: WAL journal, one connection, serialized access.
+
+One connection behind a lock keeps every transaction ordered and is far faster than the service
+needs (a commit costs ~10 µs with `synchronous=NORMAL`, ~1 ms with FULL on this machine). Every
+write method commits before it returns, so a 2xx sent after it cannot lose the write.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+from kbservice.settings import Synchronous
+
+#: Schema migrations, applied in order; PRAGMA user_version counts the ones applied.
+MIGRATIONS: tuple[str, ...] = (
+    """
+    CREATE TABLE users (
+        id INTEGER PRIMARY KEY,
+        username TEXT NOT NULL UNIQUE COLLATE NOCASE,
+        role TEXT NOT NULL,
+        worker_iri TEXT,
+        password_hash TEXT NOT NULL,
+        must_change_password INTEGER NOT NULL DEFAULT 0,
+        failed_logins INTEGER NOT NULL DEFAULT 0,
+        locked_until REAL,
+        created_at TEXT NOT NULL
+    );
+    CREATE TABLE tokens (
+        token_hash TEXT PRIMARY KEY,
+        user_id INTEGER NOT NULL REFERENCES users(id) ON DELETE CASCADE,
+        created_at REAL NOT NULL,
+        expires_at REAL NOT NULL,
+        revoked_at REAL
+    );
+    CREATE INDEX tokens_user ON tokens(user_id);
+    CREATE TABLE audit (
+        id INTEGER PRIMARY KEY,
+        at TEXT NOT NULL,
+        actor TEXT NOT NULL,
+        role TEXT NOT NULL,
+        action TEXT NOT NULL,
+        subject TEXT NOT NULL,
+        outcome TEXT NOT NULL,
+        detail TEXT NOT NULL DEFAULT ''
+    );
+    CREATE INDEX audit_subject ON audit(subject, id);
+    CREATE TABLE plans (
+        id TEXT PRIMARY KEY,
+        created_at TEXT NOT NULL,
+        created_by TEXT NOT NULL,
+        worker_iri TEXT NOT NULL,
+        goals_json TEXT NOT NULL,
+        status TEXT NOT NULL,
+        plan_json TEXT NOT NULL,
+        domain_json TEXT NOT NULL,
+        problem_json TEXT NOT NULL,
+        summary_json TEXT NOT NULL
+    );
+    CREATE TABLE sessions (
+        id TEXT PRIMARY KEY,
+        created_at TEXT NOT NULL,
+        created_by TEXT NOT NULL,
+        worker_iri TEXT NOT NULL,
+        goals_json TEXT NOT NULL,
+        status TEXT NOT NULL,
+        plan_id TEXT,
+        plan_version INTEGER NOT NULL DEFAULT 0,
+        ended_at TEXT,
+        reason TEXT NOT NULL DEFAULT ''
+    );
+    CREATE INDEX sessions_status ON sessions(status);
+    CREATE TABLE session_events (
+        session_id TEXT NOT NULL REFERENCES sessions(id),
+        seq INTEGER NOT NULL,
+        at TEXT NOT NULL,
+        kind TEXT NOT NULL,
+        plan_version INTEGER NOT NULL,
+        task_id TEXT,
+        data_json TEXT NOT NULL,
+        PRIMARY KEY (session_id, seq)
+    );
+    CREATE TABLE tasks (
+        id TEXT PRIMARY KEY,
+        session_id TEXT NOT NULL REFERENCES sessions(id),
+        executive_id TEXT NOT NULL,
+        agent_kind TEXT NOT NULL,
+        agent TEXT NOT NULL,
+        value TEXT NOT NULL,
+        function_iri TEXT,
+        plan_version INTEGER NOT NULL,
+        status TEXT NOT NULL,
+        requested_s REAL NOT NULL,
+        expected_s REAL NOT NULL,
+        started_s REAL,
+        ended_s REAL,
+        seq INTEGER NOT NULL,
+        UNIQUE (session_id, executive_id)
+    );
+    CREATE INDEX tasks_session ON tasks(session_id, seq);
+    CREATE TABLE feedback (
+        id INTEGER PRIMARY KEY,
+        task_id TEXT NOT NULL REFERENCES tasks(id),
+        session_id TEXT NOT NULL,
+        report TEXT NOT NULL,
+        at TEXT NOT NULL,
+        actor TEXT NOT NULL,
+        accuracy REAL,
+        reason TEXT NOT NULL DEFAULT ''
+    );
+    CREATE UNIQUE INDEX feedback_once ON feedback(task_id, report);
+    """,
+)
+
+
+class Database:
+    """A SQLite file of operational records, opened with WAL and foreign keys on."""
+
+    def __init__(self, path: Path, *, synchronous: Synchronous = Synchronous.FULL) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.path = path
+        self._lock = threading.RLock()
+        self._connection = sqlite3.connect(
+            path, check_same_thread=False, isolation_level=None, timeout=10.0
+        )
+        self._connection.row_factory = sqlite3.Row
+        self._connection.execute("PRAGMA journal_mode=WAL")
+        self._connection.execute(f"PRAGMA synchronous={synchronous.value.upper()}")
+        self._connection.execute("PRAGMA foreign_keys=ON")
+        self._connection.execute("PRAGMA busy_timeout=10000")
+        self._migrate()
+
+    def _migrate(self) -> None:
+        with self._lock:
+            applied = int(self._connection.execute("PRAGMA user_version").fetchone()[0])
+            for number, script in enumerate(MIGRATIONS[applied:], start=applied + 1):
+                # executescript commits first; the version bump is part of the same script.
+                self._connection.executescript(
+                    f"BEGIN IMMEDIATE;\n{script}\nPRAGMA user_version={number};\nCOMMIT;"
+                )
+
+    @contextmanager
+    def transaction(self) -> Iterator[sqlite3.Connection]:
+        """Run statements in one committed transaction (rolled back if the block raises)."""
+        with self._lock:
+            self._connection.execute("BEGIN IMMEDIATE")
+            try:
+                yield self._connection
+            except BaseException:
+                self._connection.execute("ROLLBACK")
+                raise
+            self._connection.execute("COMMIT")
+
+    def execute(self, sql: str, parameters: Sequence[Any] = ()) -> int:
+        """Run one write statement in its own committed transaction; return the rows changed."""
+        with self.transaction() as connection:
+            return connection.execute(sql, parameters).rowcount
+
+    def fetch_one(self, sql: str, parameters: Sequence[Any] = ()) -> sqlite3.Row | None:
+        """Return the first row of a query, or None."""
+        with self._lock:
+            row: sqlite3.Row | None = self._connection.execute(sql, parameters).fetchone()
+            return row
+
+    def fetch_all(self, sql: str, parameters: Sequence[Any] = ()) -> list[sqlite3.Row]:
+        """Return every row of a query."""
+        with self._lock:
+            return list(self._connection.execute(sql, parameters).fetchall())
+
+    def close(self) -> None:
+        """Close the connection (a checkpoint folds the WAL back into the file)."""
+        with self._lock:
+            self._connection.close()

@@ -1,0 +1,31 @@
+"""The records database: WAL, migrations applied once, transactions all-or-nothing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kbservice.settings import Synchronous
+from kbservice.store.database import MIGRATIONS, Database
+
+
+def test_opens_in_wal_mode_with_the_schema(tmp_path: Path) -> None:
+    database = Database(tmp_path / "r.sqlite3", synchronous=Synchronous.FULL)
+    assert database.fetch_one("PRAGMA journal_mode")[0] == "wal"  # type: ignore[index]
+    assert database.fetch_one("PRAGMA synchronous")[0] == 2  # type: ignore[index]  # FULL
+    assert database.fetch_one("PRAGMA user_version")[0] == len(MIGRATIONS)  # type: ignore[index]
+    database.close()
+    again = Database(tmp_path / "r.sqlite3")  # reopening does not re-apply migrations
+    assert again.fetch_one("SELECT COUNT(*) FROM users")[0] == 0  # type: ignore[index]
+
+
+def test_a_failed_transaction_leaves_nothing(tmp_path: Path) -> None:
+    database = Database(tmp_path / "r.sqlite3")
+    with pytest.raises(RuntimeError), database.transaction() as connection:
+        connection.execute(
+            "INSERT INTO audit (at, actor, role, action, subject, outcome) "
+            "VALUES ('t', 'a', 'r', 'x', 's', 'allowed')"
+        )
+        raise RuntimeError("boom")
+    assert database.fetch_one("SELECT COUNT(*) FROM audit")[0] == 0  # type: ignore[index]

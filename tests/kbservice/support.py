@@ -1,0 +1,92 @@
+"""A real cell service on loopback for tests: uvicorn on a free port, in a thread."""
+
+from __future__ import annotations
+
+import http.cookiejar
+import socket
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+
+import httpx
+import uvicorn
+
+from kbservice.api.app import create_app
+from kbservice.service import CellService
+from kbservice.settings import Settings
+
+
+def free_port() -> int:
+    """Return a TCP port that is free on 127.0.0.1 now."""
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return int(sock.getsockname()[1])
+
+
+@dataclass
+class Cell:
+    """A running cell: its URL, service, the demo users' one-time passwords, a client."""
+
+    url: str
+    service: CellService
+    passwords: dict[str, str]
+    client: httpx.Client = field(repr=False)
+
+    def login(self, username: str, password: str | None = None) -> dict[str, str]:
+        """Log in and return the Authorization header."""
+        response = self.client.post(
+            "/api/auth/login",
+            json={"username": username, "password": password or self.passwords[username]},
+        )
+        assert response.status_code == 200, response.text
+        return {"Authorization": f"Bearer {response.json()['token']}"}
+
+
+def parse_banner(text: str) -> dict[str, str]:
+    """Return user name → one-time password from the first-start banner."""
+    passwords = {}
+    for line in text.splitlines():
+        if "password: " in line:
+            passwords[line.split()[0]] = line.split("password: ")[1].split()[0]
+    return passwords
+
+
+def api_client(url: str) -> httpx.Client:
+    """Return a client that sends only the headers a test gives it (it keeps no cookies)."""
+    no_cookies = http.cookiejar.CookieJar(http.cookiejar.DefaultCookiePolicy(allowed_domains=[]))
+    return httpx.Client(base_url=url, timeout=30, cookies=no_cookies)
+
+
+@contextmanager
+def start_cell(settings: Settings, *, ready_timeout_s: float = 120) -> Iterator[Cell]:
+    """Serve a cell with uvicorn on a free loopback port until the block ends."""
+    announced: list[str] = []
+    service = CellService(settings, announce=announced.append)
+    app = create_app(settings, service=service)
+    port = free_port()
+    config = uvicorn.Config(
+        app, host="127.0.0.1", port=port, log_level="warning", ws="websockets-sansio"
+    )
+    server = uvicorn.Server(config)
+    thread = threading.Thread(target=server.run, name=f"uvicorn-{port}", daemon=True)
+    thread.start()
+    url = f"http://127.0.0.1:{port}"
+    client = api_client(url)
+    try:
+        deadline = time.monotonic() + ready_timeout_s
+        while True:
+            try:
+                if client.get("/api/ready").status_code == 200:
+                    break
+            except httpx.TransportError:
+                pass
+            if time.monotonic() > deadline or not thread.is_alive():
+                raise RuntimeError(f"the cell did not become ready: {service.knowledge.failure}")
+            time.sleep(0.05)
+        yield Cell(url, service, parse_banner("\n".join(announced)), client)
+    finally:
+        client.close()
+        server.should_exit = True
+        thread.join(timeout=30)
