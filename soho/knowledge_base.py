@@ -193,8 +193,8 @@ class KnowledgeBase:
                     "reasoner > Explain inconsistency shows the full justification)",
                 )
             _replace_graph(self.world, DL_GRAPH, cached.triples)
-            rules = self._apply_rules()
-            notes = list(rules.diagnostics)
+            rule_count, rule_notes = self._apply_rules()
+            notes = list(rule_notes)
             if cached.unsatisfiable_classes:
                 notes.append(
                     Diagnostic(
@@ -214,7 +214,7 @@ class KnowledgeBase:
                 seconds=time.perf_counter() - start if from_cache else cached.seconds,
             )
             self._save()
-            return ReasoningOutcome(self._reasoner, len(cached.triples), rules.count, tuple(notes))
+            return ReasoningOutcome(self._reasoner, len(cached.triples), rule_count, tuple(notes))
 
     def _source_triples(self) -> list[tuple[str, str, str | LiteralValue]]:
         graphs = self.sources.graph_iris
@@ -278,18 +278,14 @@ class KnowledgeBase:
                 ]
         return index
 
-    @dataclass(frozen=True, slots=True)
-    class _RuleCount:
-        count: int
-        diagnostics: tuple[Diagnostic, ...]
-
-    def _apply_rules(self) -> KnowledgeBase._RuleCount:
+    def _apply_rules(self) -> tuple[int, tuple[Diagnostic, ...]]:
+        """Run SOHO's rules on the reasoned graph; return how many triples they added, and notes."""
         _replace_graph(self.world, RULES_GRAPH, ())
         view = GraphView(self._effective_index())
         result = run_rules(view)
         _replace_graph(self.world, RULES_GRAPH, result.triples)
         self._invalidate()
-        return self._RuleCount(len(result.triples), result.diagnostics + tuple(_kind_notes(view)))
+        return len(result.triples), result.diagnostics + tuple(_kind_notes(view))
 
     # --- reading -------------------------------------------------------------------------
     def _invalidate(self) -> None:

@@ -11,6 +11,7 @@ import re
 import subprocess
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -88,14 +89,13 @@ def run_hermit(
     from owlready2 import reasoning  # heavy import kept off the cache-hit path
 
     start = time.perf_counter()
-    with tempfile.TemporaryDirectory(prefix="soho-hermit-") as folder:
-        source = Path(folder) / "input.nt"
-        source.write_bytes(ntriples)
-        command = [
-            java.executable,
-            f"-Xmx{JAVA_HEAP_MB}M",
-            "-cp",
-            reasoning._HERMIT_CLASSPATH,
+    output = _run_on_file(
+        java,
+        reasoning._HERMIT_CLASSPATH,
+        ntriples,
+        timeout_s,
+        "HermiT",
+        arguments=lambda source: [
             "org.semanticweb.HermiT.cli.CommandLine",
             "-c",
             "-O",
@@ -104,10 +104,27 @@ def run_hermit(
             source.as_uri(),
             "-Y",
             "--ignoreUnsupportedDatatypes",
-        ]
-        output = _run(command, timeout_s, "HermiT")
+        ],
+    )
     triples, unsatisfiable = parse_hermit_output(output)
     return DLResult("HermiT", java, triples, unsatisfiable, time.perf_counter() - start)
+
+
+def _run_on_file(
+    java: JavaRuntime,
+    classpath: str,
+    ntriples: bytes,
+    timeout_s: float,
+    name: str,
+    *,
+    arguments: Callable[[Path], list[str]],
+) -> str:
+    """Write the N-Triples to a temporary file and run a reasoner's main class on it."""
+    with tempfile.TemporaryDirectory(prefix=f"soho-{name.lower()}-") as folder:
+        source = Path(folder) / "input.nt"
+        source.write_bytes(ntriples)
+        command = [java.executable, f"-Xmx{JAVA_HEAP_MB}M", "-cp", classpath, *arguments(source)]
+        return _run(command, timeout_s, name)
 
 
 def _run(command: list[str], timeout_s: float, name: str) -> str:
@@ -209,29 +226,17 @@ def pellet_explanation(ntriples: bytes, *, timeout_s: float = 60.0) -> tuple[str
     java = pick_java(PELLET_MINIMUM_JAVA)
     if java is None:
         return ()
-    with tempfile.TemporaryDirectory(prefix="soho-explain-") as folder:
-        source = Path(folder) / "input.nt"
-        source.write_bytes(ntriples)
-        command = [
-            java.executable,
-            f"-Xmx{JAVA_HEAP_MB}M",
-            "-cp",
+    try:
+        output = _run_on_file(
+            java,
             reasoning._PELLET_CLASSPATH,
-            "pellet.Pellet",
-            "explain",
-            "--ignore-imports",
-            str(source),
-        ]
-        try:
-            result = subprocess.run(
-                command, capture_output=True, text=True, timeout=timeout_s, check=False
-            )
-        except (OSError, subprocess.TimeoutExpired):
-            return ()
-    lines = [ln.strip() for ln in result.stdout.splitlines()]
-    axioms = [
-        ln
-        for ln in lines
-        if ln and not ln.lower().startswith(("axiom", "explanation", "inconsisten"))
-    ]
-    return tuple(axioms[:40])
+            ntriples,
+            timeout_s,
+            "Pellet",
+            arguments=lambda source: ["pellet.Pellet", "explain", "--ignore-imports", str(source)],
+        )
+    except (ReasonerError, ReasonerInconsistencyError):
+        return ()
+    lines = [re.sub(r"^\d+\)\s*", "", ln.strip()) for ln in output.splitlines()]
+    skip = ("axiom", "explanation", "inconsisten")
+    return tuple(ln for ln in lines if ln and not ln.lower().startswith(skip))[:40]

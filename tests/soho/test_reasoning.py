@@ -93,3 +93,27 @@ def test_inconsistency_is_cached_too(
     monkeypatch.setattr(dl, "choose_reasoner", lambda preference="hermit": 1 / 0)
     with pytest.raises(soho.InconsistentOntologyError, match="ann is a"):
         soho.load(broken, cache_dir=cache_dir).reason()
+
+
+def test_an_inconsistency_our_checks_cannot_see_is_explained_by_pellet(
+    tmp_path: Path, cache_dir: Path
+) -> None:
+    if dl.pick_java(dl.PELLET_MINIMUM_JAVA) is None:
+        pytest.skip("Pellet's explanation needs Java 25 or newer")
+    # A universal restriction makes the piece a Cobot only by inference: no asserted type clashes.
+    text = (
+        (DATA / "mini_cell.ttl").read_text(encoding="utf-8")
+        + """
+soho:holds a owl:ObjectProperty .
+:Holder a owl:Class ; rdfs:subClassOf [ a owl:Restriction ; owl:onProperty soho:holds ;
+    owl:allValuesFrom soho:Cobot ] .
+:ann soho:holds :bob .
+:ann a :Holder .
+"""
+    )
+    broken = tmp_path / "hidden.ttl"
+    broken.write_text(text, encoding="utf-8")
+    with pytest.raises(soho.InconsistentOntologyError) as caught:
+        soho.load(broken, cache_dir=cache_dir).reason()
+    message = str(caught.value)
+    assert "Pellet's justification" in message and "bob type WorkOperator" in message
