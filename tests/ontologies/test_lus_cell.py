@@ -639,3 +639,17 @@ def test_some_worker_has_no_record_of_a_function_they_can_do(
 def test_no_credentials_in_the_ontology() -> None:
     text = CELL.read_text(encoding="utf-8").lower()
     assert not re.search(r"password|passwd|secret|token|pin_code|argon2", text)
+
+
+def test_the_catalog_resolves_the_tbox_import_to_our_file() -> None:
+    import xml.etree.ElementTree as ET
+
+    from tests.ontologies.conftest import TBOX
+
+    catalog = ET.parse(CELL.parent / "catalog-v001.xml").getroot()
+    uris = {
+        element.get("name"): element.get("uri")
+        for element in catalog.iter("{urn:oasis:names:tc:entity:xmlns:xml:catalog}uri")
+    }
+    assert (CELL.parent / str(uris[TBOX_IRI])).resolve() == TBOX.resolve()
+    assert (CELL.parent / str(uris[TBOX_IRI + "/0.1.0"])).resolve() == TBOX.resolve()
