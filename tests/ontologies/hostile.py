@@ -38,10 +38,11 @@ class HostileCase:
 
     @property
     def line(self) -> int | None:
-        """Return the line number a "line N" phrase promises, if any."""
+        """Return the line number a "<file>:<line>" phrase promises, if any."""
+        prefix = self.name + ":"
         for phrase in self.contains:
-            if phrase.startswith("line ") and phrase[5:].isdigit():
-                return int(phrase[5:])
+            if phrase.startswith(prefix) and phrase[len(prefix) :].isdigit():
+                return int(phrase[len(prefix) :])
         return None
 
 
@@ -86,6 +87,9 @@ def check_manifest(cases: tuple[HostileCase, ...], folder: Path = HOSTILE) -> li
             problems.append(f"{where}: the first phrase of contains must be the file name")
         if any(not phrase.strip() for phrase in case.contains):
             problems.append(f"{where}: an empty phrase in contains")
+        trivial = [p for p in case.contains[1:] if p.lower() in where.lower()]
+        if trivial:
+            problems.append(f"{where}: {trivial} would be satisfied by the file name alone")
         if not case.problem.strip() or not case.tell.strip():
             problems.append(f"{where}: problem and tell must say something")
         path = folder / where

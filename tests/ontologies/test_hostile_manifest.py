@@ -81,7 +81,12 @@ def test_every_exit_code_and_stage_occurs(cases: tuple[HostileCase, ...]) -> Non
 def test_missing_imports_are_warnings_not_crashes(cases: tuple[HostileCase, ...]) -> None:
     case = next(c for c in cases if c.name == "missing_import.ttl")
     assert case.exit == 0
-    assert "import" in case.contains
+    assert "owl:imports" in case.contains
+
+
+def test_syntax_errors_promise_the_line(cases: tuple[HostileCase, ...]) -> None:
+    with_line = {c.name for c in cases if c.line is not None}
+    assert {"syntax_error.ttl", "bad_iri.nt", "truncated.owl", "malformed.owx"} <= with_line
 
 
 def test_the_catalog_maps_the_tbox_to_our_file() -> None:
@@ -122,7 +127,7 @@ def test_check_manifest_finds_what_is_wrong(cases: tuple[HostileCase, ...], tmp_
         for c in cases
         if c.name != "bad_iri.nt"
     )
-    doctored += (HostileCase("png_renamed.owl", 0, "read", ("x",), "p", "t"),)
+    doctored += (HostileCase("png_renamed.owl", 0, "read", ("x", "renamed"), "p", "t"),)
     problems = "\n".join(check_manifest(doctored, folder))
     assert "stray.owl: in the folder but not in the manifest" in problems
     assert "bad_iri.nt: in the folder but not in the manifest" in problems
@@ -131,3 +136,4 @@ def test_check_manifest_finds_what_is_wrong(cases: tuple[HostileCase, ...], tmp_
     assert "png_renamed.owl: listed twice" in problems
     assert "png_renamed.owl: fails_at 'read' does not fit exit 0" in problems
     assert "png_renamed.owl: the first phrase of contains must be the file name" in problems
+    assert "png_renamed.owl: ['renamed'] would be satisfied by the file name alone" in problems
