@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
+import signal
 import socket
 from pathlib import Path
 from typing import Any
@@ -101,8 +102,16 @@ def run_serve(args: argparse.Namespace) -> int:
     )
     server = uvicorn.Server(config)
     _announce_urls(server, settings)
-    server.run()
+    # uvicorn shuts down in order on SIGINT/SIGTERM, then re-raises the signal it caught; the
+    # shutdown was clean, so the exit status says so (a service manager's stop is no error).
+    signal.signal(signal.SIGTERM, _exit_cleanly)
+    with contextlib.suppress(KeyboardInterrupt):
+        server.run()
     return EXIT_OK
+
+
+def _exit_cleanly(signum: int, frame: object) -> None:
+    raise SystemExit(EXIT_OK)
 
 
 def _announce_urls(server: Any, settings: Any) -> None:

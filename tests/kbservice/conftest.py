@@ -62,3 +62,13 @@ def shared_cell(
     )
     with start_cell(settings) as cell:
         yield cell
+
+
+_NEEDS_REASONER = {"case_study", "catalog", "shared_cell", "service_cache"}
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark every test that serves a cell `needs_java` (the cell reasons with HermiT)."""
+    for item in items:
+        if _NEEDS_REASONER & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.needs_java)
