@@ -125,6 +125,14 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, error: StarletteHTTPException) -> JSONResponse:
+        if error.status_code == 400:
+            # FastAPI's "error parsing the body" (undecodable bytes): invalid input like the rest.
+            return error_response(
+                422,
+                "invalid-request",
+                f"the request body cannot be read: {error.detail}",
+                "send UTF-8 JSON as the OpenAPI document at /api/openapi.json describes",
+            )
         codes = {404: "no-such-route", 405: "method-not-allowed"}
         hints = {
             404: "the API lives under /api; GET /api/docs lists every route",
