@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Awaitable, Callable
 from typing import Annotated
 
 from fastapi import Depends, Request
@@ -25,7 +25,7 @@ _cookie = APIKeyCookie(
 )
 
 
-def get_service(request: Request) -> CellService:
+async def get_service(request: Request) -> CellService:
     """Return the app's service."""
     service: CellService = request.app.state.service
     return service
@@ -34,7 +34,7 @@ def get_service(request: Request) -> CellService:
 ServiceDep = Annotated[CellService, Depends(get_service)]
 
 
-def request_token(
+async def request_token(
     bearer: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
     cookie: Annotated[str | None, Depends(_cookie)],
 ) -> str | None:
@@ -58,19 +58,19 @@ def authenticate(service: CellService, token: str | None) -> User:
     return service.tokens.authenticate(token)
 
 
-def current_user(service: ServiceDep, token: TokenDep) -> User:
-    """Return the authenticated user."""
+async def current_user(service: ServiceDep, token: TokenDep) -> User:
+    """Return the authenticated user (a SQLite read of a few µs: no thread hop needed)."""
     return authenticate(service, token)
 
 
 CurrentUser = Annotated[User, Depends(current_user)]
 
 
-def require_role(*roles: Role) -> Callable[[User], User]:
+def require_role(*roles: Role) -> Callable[[User], Awaitable[User]]:
     """Return a dependency that admits only users with one of `roles`."""
     names = " or ".join(r.value for r in roles)
 
-    def check(user: CurrentUser) -> User:
+    async def check(user: CurrentUser) -> User:
         if user.role not in roles:
             raise ForbiddenError(
                 f"user {user.username!r} ({user.role.value}) may not do this: it needs the "
@@ -82,6 +82,6 @@ def require_role(*roles: Role) -> Callable[[User], User]:
     return check
 
 
-def client_address(request: Request) -> str:
+async def client_address(request: Request) -> str:
     """Return the client's address (for the login throttle)."""
     return request.client.host if request.client else "unknown"

@@ -46,8 +46,9 @@ class AuditLog:
         outcome: AuditOutcome = AuditOutcome.ALLOWED,
         detail: str = "",
     ) -> None:
-        """Append one entry (never a secret: callers pass names, IRIs and counts only)."""
-        self._db.execute(
+        """Append one entry (never a secret: callers pass names, IRIs and counts only); it is
+        committed when this returns."""
+        self._db.append(
             "INSERT INTO audit (at, actor, role, action, subject, outcome, detail) "
             "VALUES (?, ?, ?, ?, ?, ?, ?)",
             (

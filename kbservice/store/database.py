@@ -11,6 +11,7 @@ import sqlite3
 import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -117,6 +118,16 @@ MIGRATIONS: tuple[str, ...] = (
 )
 
 
+@dataclass
+class _Pending:
+    """An append waiting for the group commit."""
+
+    sql: str
+    parameters: tuple[Any, ...]
+    done: threading.Event = field(default_factory=threading.Event)
+    error: BaseException | None = None
+
+
 class Database:
     """A SQLite file of operational records, opened with WAL and foreign keys on."""
 
@@ -133,6 +144,11 @@ class Database:
         self._connection.execute("PRAGMA foreign_keys=ON")
         self._connection.execute("PRAGMA busy_timeout=10000")
         self._migrate()
+        self._pending: list[_Pending] = []
+        self._pending_lock = threading.Lock()
+        self._work = threading.Condition(self._pending_lock)
+        self._writer: threading.Thread | None = None
+        self._closed = False
 
     def _migrate(self) -> None:
         with self._lock:
@@ -155,6 +171,45 @@ class Database:
                 raise
             self._connection.execute("COMMIT")
 
+    def append(self, sql: str, parameters: Sequence[Any]) -> None:
+        """Run one INSERT and return once it is committed, sharing the commit with concurrent
+        callers (group commit: one fsync for every row that arrived meanwhile).
+
+        For append-only rows written on hot paths (the audit of every profile read): with
+        `synchronous=FULL` a commit costs an fsync, and one per request would serialize them.
+        """
+        entry = _Pending(sql, tuple(parameters))
+        with self._pending_lock:
+            self._pending.append(entry)
+            if self._writer is None or not self._writer.is_alive():
+                self._writer = threading.Thread(
+                    target=self._write_pending, name="records-group-commit", daemon=True
+                )
+                self._writer.start()
+            self._work.notify()
+        entry.done.wait()
+        if entry.error is not None:
+            raise entry.error
+
+    def _write_pending(self) -> None:
+        while True:
+            with self._pending_lock:
+                while not self._pending:
+                    if self._closed:
+                        return
+                    self._work.wait()
+                batch, self._pending = self._pending, []
+            error: BaseException | None = None
+            try:
+                with self.transaction() as connection:
+                    for entry in batch:
+                        connection.execute(entry.sql, entry.parameters)
+            except BaseException as failure:  # handed to every waiting caller
+                error = failure
+            for entry in batch:
+                entry.error = error
+                entry.done.set()
+
     def execute(self, sql: str, parameters: Sequence[Any] = ()) -> int:
         """Run one write statement in its own committed transaction; return the rows changed."""
         with self.transaction() as connection:
@@ -172,6 +227,11 @@ class Database:
             return list(self._connection.execute(sql, parameters).fetchall())
 
     def close(self) -> None:
-        """Close the connection (a checkpoint folds the WAL back into the file)."""
+        """Finish pending appends, then close (a checkpoint folds the WAL into the file)."""
+        with self._pending_lock:
+            self._closed = True
+            self._work.notify()
+        if self._writer is not None:
+            self._writer.join()
         with self._lock:
             self._connection.close()

@@ -5,7 +5,7 @@ from __future__ import annotations
 from datetime import UTC, datetime
 from typing import Annotated
 
-from fastapi import APIRouter, Depends, Request, Response
+from fastapi import APIRouter, Depends, Response
 
 from kbservice.api.deps import (
     TOKEN_COOKIE,
@@ -99,10 +99,13 @@ def logout(user: CurrentUser, service: ServiceDep, token: TokenDep, response: Re
     summary="Change the password (revokes every session token of the user)",
 )
 def change_password(
-    change: PasswordUpdate, user: CurrentUser, service: ServiceDep, request: Request
+    change: PasswordUpdate,
+    user: CurrentUser,
+    service: ServiceDep,
+    client: Annotated[str, Depends(client_address)],
 ) -> Done:
     """Replace the user's password after checking the current one; log in again afterwards."""
-    service.throttle.check(client_address(request))
+    service.throttle.check(client)
     try:
         service.users.verify(user.username, change.current_password)
     except UnauthorizedError:

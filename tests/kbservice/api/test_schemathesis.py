@@ -7,6 +7,8 @@ answer matches the documented status codes, content types and response schemas.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -17,7 +19,8 @@ from schemathesis import GenerationMode
 from schemathesis import checks as st_checks
 
 from tests.kbservice.api.test_openapi import STABLE_OPERATION_IDS
-from tests.kbservice.support import Cell
+from tests.kbservice.conftest import cell_settings
+from tests.kbservice.support import Cell, start_cell
 
 pytestmark = pytest.mark.slow
 
@@ -28,13 +31,27 @@ EXAMPLES = {GenerationMode.POSITIVE: 12, GenerationMode.NEGATIVE: 8}
 
 
 @pytest.fixture(scope="module")
-def api_schema(shared_cell: Cell) -> Any:
-    return schemathesis.openapi.from_url(f"{shared_cell.url}/api/openapi.json")
+def fuzzed_cell(tmp_path_factory: pytest.TempPathFactory, service_cache: Path) -> Iterator[Cell]:
+    """A cell of its own: generated requests lock accounts and change preferences."""
+    settings = cell_settings(
+        tmp_path_factory.mktemp("fuzzed-cell"),
+        service_cache,
+        login_attempts_per_minute=10_000,
+        login_max_failures=10_000,
+    )
+    with start_cell(settings) as cell:
+        yield cell
 
 
 @pytest.fixture(scope="module")
-def supervisor(shared_cell: Cell) -> dict[str, str]:
-    return shared_cell.login("supervisor")
+def api_schema(fuzzed_cell: Cell) -> Any:
+    return schemathesis.openapi.from_url(f"{fuzzed_cell.url}/api/openapi.json")
+
+
+@pytest.fixture
+def supervisor(fuzzed_cell: Cell) -> dict[str, str]:
+    # A fresh token per operation: a generated logout revokes the one it was sent with.
+    return fuzzed_cell.login("supervisor")
 
 
 def error_body(ctx: Any, response: Any, case: Any) -> bool | None:
