@@ -125,7 +125,7 @@ class _Pending:
     sql: str
     parameters: tuple[Any, ...]
     done: threading.Event = field(default_factory=threading.Event)
-    error: BaseException | None = None
+    error: Exception | None = None
 
 
 class Database:
@@ -199,15 +199,19 @@ class Database:
                         return
                     self._work.wait()
                 batch, self._pending = self._pending, []
-            error: BaseException | None = None
             try:
                 with self.transaction() as connection:
                     for entry in batch:
                         connection.execute(entry.sql, entry.parameters)
-            except BaseException as failure:  # handed to every waiting caller
-                error = failure
+            except Exception:
+                # One bad row must not fail the others: commit them one by one instead.
+                for entry in batch:
+                    try:
+                        with self.transaction() as connection:
+                            connection.execute(entry.sql, entry.parameters)
+                    except Exception as failure:  # handed to its caller
+                        entry.error = failure
             for entry in batch:
-                entry.error = error
                 entry.done.set()
 
     def execute(self, sql: str, parameters: Sequence[Any] = ()) -> int:

@@ -29,3 +29,35 @@ def test_a_failed_transaction_leaves_nothing(tmp_path: Path) -> None:
         )
         raise RuntimeError("boom")
     assert database.fetch_one("SELECT COUNT(*) FROM audit")[0] == 0  # type: ignore[index]
+
+
+def test_group_commit_commits_every_append_before_returning(tmp_path: Path) -> None:
+    import threading
+
+    path = tmp_path / "r.sqlite3"
+    database = Database(path, synchronous=Synchronous.FULL)
+    sql = (
+        "INSERT INTO audit (at, actor, role, action, subject, outcome) "
+        "VALUES (?, ?, 'r', 'x', 's', 'allowed')"
+    )
+    seen_by_other_connection: list[int] = []
+
+    def append(i: int) -> None:
+        database.append(sql, (str(i), f"actor{i}"))
+        # Once append returns, the row is committed: another connection sees it.
+        import sqlite3
+
+        with sqlite3.connect(path) as other:
+            rows = other.execute("SELECT COUNT(*) FROM audit WHERE at = ?", (str(i),)).fetchone()
+            seen_by_other_connection.append(rows[0])
+
+    threads = [threading.Thread(target=append, args=(i,)) for i in range(40)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert seen_by_other_connection == [1] * 40
+    assert database.fetch_one("SELECT COUNT(*) FROM audit")[0] == 40  # type: ignore[index]
+    with pytest.raises(Exception, match="no such table"):
+        database.append("INSERT INTO nowhere VALUES (?)", (1,))
+    database.close()
