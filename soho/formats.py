@@ -83,11 +83,14 @@ def read_ontology_file(path: Path) -> ParsedFile:
     digest = hashlib.sha256(data).hexdigest()
     if detected in (OntologyFormat.RDF_XML, OntologyFormat.OWL_XML):
         _check_well_formed_xml(data, path)
+        if detected is OntologyFormat.RDF_XML:
+            _check_unique_rdf_ids(text, path)
         if len(text) > MAX_LITERAL_CHARS:
             _check_xml_text_lengths(data, path)
         owl_format = "rdfxml" if detected is OntologyFormat.RDF_XML else "owlxml"
         return ParsedFile(path, detected, data, owl_format, text, digest)
     if detected is OntologyFormat.N_TRIPLES and len(text) <= MAX_LITERAL_CHARS:
+        _check_ntriples_iris(text, path)
         return ParsedFile(path, detected, text.encode("utf-8"), "ntriples", text, digest)
     graph = _parse_with_rdflib(text, detected, path)
     _check_literals(graph, path, text)
@@ -202,6 +205,14 @@ def _declared_xml_encoding(data: bytes) -> str | None:
 def detect_format(text: str, path: Path) -> OntologyFormat:
     """Return the syntax of `text`; raise InputError listing the supported ones if unknown."""
     stripped = text.lstrip("\ufeff \t\r\n")
+    syntax = _unsupported_owl_syntax(stripped)
+    if syntax is not None:
+        raise InputError(
+            f"this is {syntax}, which soho-cell does not read",
+            path=path,
+            line=1,
+            hint=f"save it from Protégé as {_SUPPORTED} (File > Save as… > RDF/XML Syntax)",
+        )
     if stripped.startswith("<") and not _looks_like_turtle_iri_start(stripped):
         return _xml_flavour(stripped, path)
     if stripped.startswith(("{", "[")) and not stripped.startswith("[]"):
@@ -218,6 +229,15 @@ def detect_format(text: str, path: Path) -> OntologyFormat:
         line=1,
         hint="export the ontology from Protégé (File > Save as… > RDF/XML Syntax)",
     )
+
+
+def _unsupported_owl_syntax(text: str) -> str | None:
+    head = "\n".join(line for line in text.splitlines()[:50] if not line.lstrip().startswith("#"))
+    if re.search(r"^\s*(Prefix\(|Ontology\(|Declaration\()", head, re.M):
+        return "OWL Functional Syntax"
+    if re.search(r"^\s*(Prefix:|Ontology:|Class:|ObjectProperty:)", head, re.M):
+        return "OWL Manchester Syntax"
+    return None
 
 
 def _looks_like_turtle_iri_start(text: str) -> bool:
@@ -289,6 +309,43 @@ def _parse_with_rdflib(text: str, detected: OntologyFormat, path: Path) -> rdfli
             "named here",
         ) from error
     return graph
+
+
+_BAD_IRI_CHARACTER = re.compile(r'[\x00-\x20<>"{}|^`\\]')
+
+
+def _check_ntriples_iris(text: str, path: Path) -> None:
+    # owlready2's N-Triples parser accepts any characters in an IRI; RDF does not.
+    for number, line in enumerate(text.splitlines(), start=1):
+        if line.lstrip().startswith("#"):
+            continue
+        for match in re.finditer(r"<([^>]*)>", re.sub(r'"(?:[^"\\]|\\.)*"', '""', line)):
+            bad = _BAD_IRI_CHARACTER.search(match.group(1))
+            if bad:
+                shown = "a space" if bad.group() == " " else repr(bad.group())
+                raise InputError(
+                    f"invalid IRI <{match.group(1)}>: it contains {shown}",
+                    path=path,
+                    line=number,
+                    column=match.start() + 1,
+                    hint="IRIs cannot contain spaces or <>\"{}|^`\\; use '_' or %20",
+                )
+
+
+def _check_unique_rdf_ids(text: str, path: Path) -> None:
+    # RDF/XML forbids two rdf:ID with the same value; owlready2 merges them silently.
+    seen: dict[str, int] = {}
+    for match in re.finditer(r"\brdf:ID\s*=\s*[\"']([^\"']+)[\"']", text):
+        line = text.count("\n", 0, match.start()) + 1
+        name = match.group(1)
+        if name in seen:
+            raise InputError(
+                f'rdf:ID "{name}" is used twice (first on line {seen[name]})',
+                path=path,
+                line=line,
+                hint="use rdf:about for the second description, or rename one of them",
+            )
+        seen[name] = line
 
 
 def _check_well_formed_xml(data: bytes, path: Path) -> None:

@@ -185,8 +185,11 @@ class KnowledgeBase:
             else:
                 from_cache = True
             if not cached.consistent:
+                files = ", ".join(
+                    str(src.path) for src in self.sources.sources if src.role.value != "tbox"
+                )
                 raise InconsistentOntologyError(
-                    f"the ontology is inconsistent ({cached.reasoner} found no model)"
+                    f"{files}: the ontology is inconsistent ({cached.reasoner} found no model)"
                     + (":" if cached.clashes else "; no direct clash was found by our checks"),
                     clashes=cached.clashes,
                     hint="remove one of the contradicting assertions (Protégé: Reasoner > Start "

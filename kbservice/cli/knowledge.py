@@ -104,7 +104,7 @@ def run_validate(args: argparse.Namespace) -> int:
             path = f" {_short(violation.path)}" if violation.path else ""
             print(
                 f"{where}{violation.severity.value}: {_short(violation.focus)}{path}: "
-                f"{violation.message} [{violation.rule}]",
+                f"{violation.message}{_found(violation)} [{violation.rule}]",
                 file=sys.stderr,
             )
             if violation.hint:
@@ -130,6 +130,12 @@ def run_inspect(args: argparse.Namespace) -> int:
         _print_diagnostic(diagnostic)
     _print_summary(knowledge)
     return EXIT_OK
+
+
+def _found(violation: Any) -> str:
+    if violation.value is None or violation.value in violation.message:
+        return ""
+    return f" (found: {_short(violation.value)})"
 
 
 def _where(file: str | None, line: int | None) -> str:

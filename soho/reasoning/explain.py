@@ -13,6 +13,7 @@ from soho.query.view import RDF_TYPE, GraphView, local_name
 from soho.triples import Term
 
 OWL = "http://www.w3.org/2002/07/owl#"
+RDFS_SUBCLASS_OF = "http://www.w3.org/2000/01/rdf-schema#subClassOf"
 RDFS_RANGE = "http://www.w3.org/2000/01/rdf-schema#range"
 RDF_FIRST = "http://www.w3.org/1999/02/22-rdf-syntax-ns#first"
 RDF_REST = "http://www.w3.org/1999/02/22-rdf-syntax-ns#rest"
@@ -108,6 +109,7 @@ def find_clashes(view: GraphView, unsatisfiable: Iterable[Term] = ()) -> list[st
     """Return human-readable descriptions of the contradictions found in the asserted graph."""
     clashes: list[str] = []
     pairs = disjoint_pairs(view)
+    universals = universal_restrictions(view)
     unsat = set(unsatisfiable)
     functional = set(view.index.subjects(RDF_TYPE, f"{OWL}FunctionalProperty"))
     for individual in sorted(_individuals(view)):
@@ -121,13 +123,14 @@ def find_clashes(view: GraphView, unsatisfiable: Iterable[Term] = ()) -> list[st
             if a in closure and b in closure and frozenset((a, b)) not in reported:
                 reported.add(frozenset((a, b)))
                 clashes.append(
-                    f"{local_name(individual)} is a {local_name(a)}{_via(closure[a], a)} and a "
-                    f"{local_name(b)}{_via(closure[b], b)}, but {local_name(a)} and "
+                    f"{local_name(individual)} is {_a(a)}{_via(closure[a], a)} and "
+                    f"{_a(b)}{_via(closure[b], b)}, but {local_name(a)} and "
                     f"{local_name(b)} are disjoint"
                 )
+        clashes.extend(_universal_clashes(view, individual, set(closure), pairs, universals))
         for cls in sorted(unsat & set(closure)):
             clashes.append(
-                f"{local_name(individual)} is a {local_name(cls)}, a class that can have no "
+                f"{local_name(individual)} is {_a(cls)}, a class that can have no "
                 "members (unsatisfiable)"
             )
         for prop in sorted(functional):
@@ -153,5 +156,56 @@ def find_clashes(view: GraphView, unsatisfiable: Iterable[Term] = ()) -> list[st
     return clashes
 
 
+def universal_restrictions(view: GraphView) -> dict[Term, list[tuple[Term, Term]]]:
+    """Return, per named class C, the (property, filler) pairs of its `C ⊑ ∀ property.filler`."""
+    found: dict[Term, list[tuple[Term, Term]]] = {}
+    for cls, props in view.index.objects.items():
+        if cls.startswith("_:"):
+            continue
+        for restriction, _ in props.get(RDFS_SUBCLASS_OF, ()):
+            on = view.index.values(restriction, f"{OWL}onProperty")
+            filler = view.index.values(restriction, f"{OWL}allValuesFrom")
+            if on and filler and not filler[0].startswith("_:"):
+                found.setdefault(cls, []).append((on[0], filler[0]))
+    return found
+
+
+def _universal_clashes(
+    view: GraphView,
+    individual: Term,
+    closure: set[Term],
+    pairs: set[tuple[Term, Term]],
+    universals: dict[Term, list[tuple[Term, Term]]],
+) -> list[str]:
+    clashes = []
+    inverse = {
+        p: view.index.values(p, f"{OWL}inverseOf")
+        for cls in closure
+        for p, _ in universals.get(cls, ())
+    }
+    for cls in sorted(closure):
+        for prop, filler in universals.get(cls, ()):
+            values = set(view.index.values(individual, prop))
+            for inv in inverse.get(prop, ()):
+                values |= set(view.index.subjects(inv, individual))
+            for value in sorted(values):
+                value_types = view.all_types(value, asserted_only=True)
+                for other in sorted(value_types):
+                    if (filler, other) in pairs:
+                        clashes.append(
+                            f"{local_name(individual)} is {_a(cls)}, so every "
+                            f"{local_name(prop)} value must be {_a(filler)}; but "
+                            f"{local_name(value)} is {_a(other)}, and "
+                            f"{local_name(filler)} and {local_name(other)} are disjoint"
+                        )
+    return clashes
+
+
+def _a(term: Term) -> str:
+    """Return the class's local name with its indefinite article ("a Cobot", "an Agent")."""
+    name = local_name(term)
+    return f"{'an' if name[:1].lower() in 'aeiou' else 'a'} {name}"
+
+
 def _via(direct: Term, inferred: Term) -> str:
-    return "" if direct == inferred else f" (as a {local_name(direct)})"
+    return "" if direct == inferred else f" (as {_a(direct)})"

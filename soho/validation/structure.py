@@ -6,12 +6,13 @@ query per focus node, which pySHACL runs slowly; here each is one pass over the 
 
 from __future__ import annotations
 
+import difflib
 from collections.abc import Callable, Iterator
 
 import networkx as nx
 
 from soho.model import Severity
-from soho.query.view import GraphView, constituents, local_name
+from soho.query.view import GraphView, constituents, is_inferred_graph, local_name
 from soho.validation.report import Violation
 from soho.vocab import DUL, SOHO
 
@@ -78,6 +79,11 @@ def structural_violations(view: GraphView, locate: Locator) -> Iterator[Violatio
                 "orders, or fix isFirstTask/isSecondTask",
                 value=first,
             )
+    yield from _performers(view, violation)
+    yield from _procedure_names(view, violation)
+    yield from _capacities(view, violation)
+    yield from _undeclared_terms(view, violation)
+
     for function in view.instances(SOHO.HumanFunction):
         languages = {
             prop: {(v.language or "").lower().split("-")[0] for v in view.literals(function, prop)}
@@ -85,10 +91,139 @@ def structural_violations(view: GraphView, locate: Locator) -> Iterator[Violatio
         }
         if not all("en" in found for found in languages.values()):
             yield violation(
-                Severity.WARNING,
+                Severity.ERROR,
                 "HumanFunctionInstructions/MissingEnglish",
                 function,
-                "no English plain and extended instructions for this human function",
+                "no English plain and extended instructions (hasPlainInstruction, "
+                "hasExtendedInstruction) for this human function",
                 'add soho:hasPlainInstruction and soho:hasExtendedInstruction with xml:lang="en" '
                 "(the worker interface shows them)",
             )
+
+
+_Make = Callable[..., Violation]
+_DECLARATIONS = frozenset(
+    "http://www.w3.org/2002/07/owl#" + kind
+    for kind in (
+        "Class",
+        "ObjectProperty",
+        "DatatypeProperty",
+        "AnnotationProperty",
+        "NamedIndividual",
+        "TransitiveProperty",
+        "FunctionalProperty",
+        "InverseFunctionalProperty",
+        "SymmetricProperty",
+    )
+) | {
+    "http://www.w3.org/1999/02/22-rdf-syntax-ns#Property",
+    "http://www.w3.org/2000/01/rdf-schema#Class",
+}
+_RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
+_SUBCLASS = "http://www.w3.org/2000/01/rdf-schema#subClassOf"
+
+
+def _performers(view: GraphView, violation: _Make) -> Iterator[Violation]:
+    agents = view.instances_of_any((DUL.Agent, SOHO.AutonomousAgent))
+    available = {cap for agent in agents for cap in view.objects(agent, SOHO.hasCapability)}
+    for function in view.instances(SOHO.Function):
+        if view.objects(function, SOHO.canBePerformedBy) or view.index.subjects(
+            SOHO.canPerform, function
+        ):
+            continue
+        required = view.objects(function, SOHO.requiresCapability)
+        missing = [c for c in required if c not in available]
+        if not required:
+            reason = "it requires no capability, so no agent is inferred, and none is asserted"
+        elif missing:
+            reason = f"it requires {', '.join(local_name(c) for c in missing)}, which no agent has"
+        else:
+            reason = (
+                "no single agent of the right kind (and, for a worker, the minimum "
+                "expertise) has all of " + ", ".join(local_name(c) for c in required)
+            )
+        yield violation(
+            Severity.ERROR,
+            "FunctionPerformer/Nobody",
+            function,
+            f"nobody can perform {local_name(function)}: {reason}",
+            "give an agent the capabilities (soho:hasCapability) or change the function's "
+            "soho:requiresCapability; check its soho:requiresExpertiseLevel and whether it is a "
+            "HumanFunction or a RobotFunction",
+            path=SOHO.canBePerformedBy,
+        )
+
+
+def _procedure_names(view: GraphView, violation: _Make) -> Iterator[Violation]:
+    owners: dict[str, list[str]] = {}
+    for function in view.instances(SOHO.Function):
+        for value in view.literals(function, SOHO.hasProcedureName):
+            owners.setdefault(value.lexical, []).append(function)
+    for name, functions in sorted(owners.items()):
+        if len(functions) > 1:
+            yield violation(
+                Severity.ERROR,
+                "ProcedureNameUnique/Duplicate",
+                functions[1],
+                f'hasProcedureName "{name}" is used by '
+                + ", ".join(local_name(f) for f in functions),
+                "give every function its own procedure name: it names the function's value in "
+                "the planning domain",
+                path=SOHO.hasProcedureName,
+                value=name,
+            )
+
+
+def _capacities(view: GraphView, violation: _Make) -> Iterator[Violation]:
+    for location in view.instances(SOHO.BinaryProductionLocation):
+        capacity = view.number(location, SOHO.hasMaxSpaceCapacity)
+        if capacity is not None and capacity != 1:
+            yield violation(
+                Severity.ERROR,
+                "BinaryCapacity/NotOne",
+                location,
+                f"{local_name(location)} is a BinaryProductionLocation with hasMaxSpaceCapacity "
+                f"{capacity:g}",
+                "a binary location holds one object (1.0); make it a "
+                "MulticapacityProductionLocation if it holds more",
+                path=SOHO.hasMaxSpaceCapacity,
+                value=f"{capacity:g}",
+            )
+
+
+def _undeclared_terms(view: GraphView, violation: _Make) -> Iterator[Violation]:
+    index = view.index
+    declared = {
+        s
+        for s, props in index.objects.items()
+        for t, graph in props.get(_RDF_TYPE, ())
+        if t in _DECLARATIONS and not is_inferred_graph(graph)
+    }
+    used: dict[str, str] = {}  # term → a subject that uses it
+    for subject, props in index.objects.items():
+        for prop, values in props.items():
+            if prop.startswith(SOHO.NS) and any(not is_inferred_graph(g) for _, g in values):
+                used.setdefault(prop, subject)
+            if prop in (_RDF_TYPE, _SUBCLASS):
+                for value, graph in values:
+                    if value.startswith(SOHO.NS) and not is_inferred_graph(graph):
+                        used.setdefault(value, subject)
+    for subject, lit_props in index.literals.items():
+        for prop, literal_values in lit_props.items():
+            if prop.startswith(SOHO.NS) and any(
+                not is_inferred_graph(g) for _, g in literal_values
+            ):
+                used.setdefault(prop, subject)
+    known = sorted(local_name(t) for t in declared if t.startswith(SOHO.NS))
+    for term in sorted(set(used) - declared):
+        name = local_name(term)
+        close = difflib.get_close_matches(name, known, n=1)
+        suggestion = f" (did you mean {close[0]}?)" if close else ""
+        yield violation(
+            Severity.ERROR,
+            "SohoTerm/Undeclared",
+            used[term],
+            f"soho:{name} is not a SOHO term declared by the TBox{suggestion}",
+            "fix the spelling, or declare the term in your TBox if you extend SOHO on purpose",
+            value=term,
+        )

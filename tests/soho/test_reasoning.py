@@ -100,15 +100,14 @@ def test_an_inconsistency_our_checks_cannot_see_is_explained_by_pellet(
 ) -> None:
     if dl.pick_java(dl.PELLET_MINIMUM_JAVA) is None:
         pytest.skip("Pellet's explanation needs Java 25 or newer")
-    # A universal restriction makes the piece a Cobot only by inference: no asserted type clashes.
+    # A cardinality restriction: no two asserted facts contradict each other directly.
     text = (
         (DATA / "mini_cell.ttl").read_text(encoding="utf-8")
         + """
 soho:holds a owl:ObjectProperty .
 :Holder a owl:Class ; rdfs:subClassOf [ a owl:Restriction ; owl:onProperty soho:holds ;
-    owl:allValuesFrom soho:Cobot ] .
-:ann soho:holds :bob .
-:ann a :Holder .
+    owl:maxCardinality "1"^^xsd:nonNegativeInteger ] .
+:ann a :Holder ; soho:holds :bob , :robot .
 """
     )
     broken = tmp_path / "hidden.ttl"
@@ -116,4 +115,4 @@ soho:holds a owl:ObjectProperty .
     with pytest.raises(soho.InconsistentOntologyError) as caught:
         soho.load(broken, cache_dir=cache_dir).reason()
     message = str(caught.value)
-    assert "Pellet's justification" in message and "bob type WorkOperator" in message
+    assert "Pellet's justification" in message and "holds max 1" in message

@@ -22,32 +22,31 @@ def _report(tmp_path: Path, cache_dir: Path, text: str) -> soho.ValidationReport
     return kb.validate()
 
 
-def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> None:
+def test_the_tiny_cell_conforms(mini_kb: soho.KnowledgeBase) -> None:
     report = mini_kb.validate()
     assert report.conforms, report.errors
-    # its human functions have no instructions: a warning, not a violation
-    assert {v.rule for v in report.warnings} == {"HumanFunctionInstructions/MissingEnglish"}
+    assert not report.warnings
 
 
 @pytest.mark.parametrize(
     ("old", "new", "rule", "focus"),
     [
         (
-            'soho:hasProcedureName "check" ; soho:hasDuration "12.5"^^xsd:decimal .',
-            'soho:hasProcedureName "check" .',
+            'soho:hasProcedureName "check" ; soho:hasDuration "12.5"^^xsd:decimal ;',
+            'soho:hasProcedureName "check" ;',
             "FunctionDuration/MinCount",
             "f_check",
         ),
         (
             'soho:hasDuration "12.5"^^xsd:decimal',
             'soho:hasDuration "12"^^xsd:long',
-            "FunctionDuration/Or",
+            "FunctionDurationType/Or",
             "f_check",
         ),
         (
             'soho:hasDuration "12.5"^^xsd:decimal',
             'soho:hasDuration "-3.0"^^xsd:decimal',
-            "FunctionDuration/MinInclusive",
+            "FunctionDurationSign/Or",
             "f_check",
         ),
         (
@@ -85,7 +84,7 @@ def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> No
         (
             "soho:requiresCapability :hands ;\n    soho:requiresExpertiseLevel",
             "soho:requiresCapability :welding ;\n    soho:requiresExpertiseLevel",
-            "FunctionPerformer/MinCount",
+            "FunctionPerformer/Nobody",
             "f_check",
         ),
         (
@@ -99,6 +98,24 @@ def test_the_tiny_cell_conforms_with_warnings(mini_kb: soho.KnowledgeBase) -> No
             "soho:hasMeasuredDuration -50.0",
             "PerformanceRecord/MinInclusive",
             "rec2",
+        ),
+        (
+            'soho:hasPlainInstruction "Check the pallet."@en ;',
+            'soho:hasPlainInstruction "Controlla il pallet."@it ;',
+            "HumanFunctionInstructions/MissingEnglish",
+            "f_check",
+        ),
+        (
+            'soho:hasProcedureName "check"',
+            'soho:hasProcedureName "mount-h"',
+            "ProcedureNameUnique/Duplicate",
+            "f_mount_h",
+        ),
+        (
+            ":p1 a soho:BinaryProductionLocation , owl:NamedIndividual ;",
+            ":p1 a soho:BinaryProductionLocation , soho:BinaryProductionLocatoin ;",
+            "SohoTerm/Undeclared",
+            "p1",
         ),
     ],
 )

@@ -32,7 +32,7 @@ def test_validate_with_violations_exits_1_and_names_file_line_rule_fix(
     broken = tmp_path / "no_duration.ttl"
     text = (DATA / "mini_cell.ttl").read_text(encoding="utf-8")
     broken.write_text(
-        text.replace(' ; soho:hasDuration "12.5"^^xsd:decimal .', " ."), encoding="utf-8"
+        text.replace(' ; soho:hasDuration "12.5"^^xsd:decimal ;', " ;"), encoding="utf-8"
     )
     result = run_soho("validate", broken, cache_dir=cache)
     assert result.returncode == 1
@@ -45,8 +45,8 @@ def test_validate_with_violations_exits_1_and_names_file_line_rule_fix(
 def test_validate_json_report(tmp_path: Path, cache: Path) -> None:
     result = run_soho("validate", "--json", DATA / "mini_cell.ttl", cache_dir=cache)
     report = json.loads(result.stdout)
-    assert report["conforms"] is True
-    assert {v["severity"] for v in report["violations"]} == {"warning"}
+    assert report["conforms"] is True and report["violations"] == []
+    assert report["reasoner"]["name"] == "HermiT"
 
 
 def test_unreadable_input_exits_2_without_traceback(tmp_path: Path) -> None:
