@@ -1,4 +1,4 @@
-"""`soho validate` over the hostile-input corpus: exit code, message, no traceback, under 10 s each."""
+"""`soho validate` over the hostile-input corpus: exit code, message, no traceback, ≤ 10 s each."""
 
 from __future__ import annotations
 
