@@ -1,0 +1,112 @@
+"""The worker-independent part of a compilation, computed once per knowledge base and reused:
+task graphs and their levels, norm plans, function locations, location-pair risks."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import soho
+from compiler.locations import function_locations, risk_between
+from compiler.norms import NormPlan, plan_norms
+from compiler.options import RiskModel
+from compiler.structure import GoalStructure, TaskGraph
+from planner.domain import RiskEntry, ValueRef
+
+Iri = str
+
+
+class Prepared:
+    """Caches over one (immutable) CellKnowledge; not shared between knowledge bases."""
+
+    def __init__(self, knowledge: soho.CellKnowledge) -> None:
+        self.knowledge = knowledge
+        self._graphs: dict[tuple[Iri, ...], TaskGraph] = {}
+        self._orders: dict[tuple[Iri, ...], tuple[Iri, ...]] = {}
+        self._children: dict[tuple[Iri, ...], dict[Iri, tuple[Iri, ...]]] = {}
+        self._structures: dict[tuple[tuple[Iri, ...], Iri], GoalStructure] = {}
+        self._norms: dict[tuple[Iri, int], NormPlan] = {}
+        self._locations: dict[Iri, tuple[Iri, ...]] = {}
+        self._risks: dict[tuple[tuple[Iri, ...], tuple[Iri, ...], RiskModel], float] = {}
+        self._rows: dict[tuple[object, ...], tuple[RiskEntry, ...]] = {}
+        self._poses: Mapping[Iri, soho.Pose] = {
+            loc.iri: loc.pose for loc in knowledge.locations if loc.pose is not None
+        }
+
+    def graph(self, goals: Sequence[soho.Goal]) -> TaskGraph:
+        """Return the checked task DAG of these goals."""
+        key = tuple(sorted(g.iri for g in goals))
+        graph = self._graphs.get(key)
+        if graph is None:
+            graph = self._graphs[key] = TaskGraph(self.knowledge, goals)
+            self._orders[key] = graph.topological_order()
+            self._children[key] = {iri: graph.children(iri) for iri in self._orders[key]}
+        return graph
+
+    def children(self, goals: Sequence[soho.Goal]) -> Mapping[Iri, tuple[Iri, ...]]:
+        """Return every node's constituents (sorted) in the goals' DAG."""
+        self.graph(goals)
+        return self._children[tuple(sorted(g.iri for g in goals))]
+
+    def order(self, goals: Sequence[soho.Goal]) -> tuple[Iri, ...]:
+        """Return every node of the goals' DAG, parents first."""
+        self.graph(goals)
+        return self._orders[tuple(sorted(g.iri for g in goals))]
+
+    def structure(self, goals: Sequence[soho.Goal], goal: soho.Goal) -> GoalStructure:
+        """Return one goal's levels and topological order."""
+        key = (tuple(sorted(g.iri for g in goals)), goal.iri)
+        structure = self._structures.get(key)
+        if structure is None:
+            structure = self._structures[key] = self.graph(goals).structure(goal)
+        return structure
+
+    def norms(self, task: soho.Task, max_alternatives: int) -> NormPlan:
+        """Return the checked norm plan of a conjunctive task."""
+        key = (task.iri, max_alternatives)
+        plan = self._norms.get(key)
+        if plan is None:
+            plan = self._norms[key] = plan_norms(
+                self.knowledge, task, max_alternatives=max_alternatives
+            )
+        return plan
+
+    def locations(self, function: Iri) -> tuple[Iri, ...]:
+        """Return the locations a function requires."""
+        found = self._locations.get(function)
+        if found is None:
+            found = self._locations[function] = function_locations(
+                self.knowledge.functions[function]
+            )
+        return found
+
+    def risk(self, human: tuple[Iri, ...], robot: tuple[Iri, ...], model: RiskModel) -> float:
+        """Return the risk weight of two location sets."""
+        key = (human, robot, model)
+        risk = self._risks.get(key)
+        if risk is None:
+            risk = self._risks[key] = risk_between(human, robot, self._poses, model)
+        return risk
+
+    def risk_row(
+        self,
+        component: str,
+        function: Iri,
+        value: str,
+        robots: tuple[tuple[str, tuple[Iri, ...], tuple[str, ...]], ...],
+        model: RiskModel,
+    ) -> tuple[RiskEntry, ...]:
+        """Return the risk entries of one human value against robot values grouped by the
+        locations they require (component, locations, value names), sorted by robot value."""
+        key = (component, function, value, robots, model)
+        row = self._rows.get(key)
+        if row is None:
+            at_human = self.locations(function)
+            found: list[tuple[str, str, float]] = []
+            for robot, at_robot, names in robots:
+                risk = self.risk(at_human, at_robot, model)
+                if risk > 0:
+                    found.extend((robot, name, risk) for name in names)
+            found.sort()
+            human = ValueRef(component, value)
+            row = self._rows[key] = tuple(RiskEntry(human, ValueRef(c, v), r) for c, v, r in found)
+        return row
