@@ -1,0 +1,96 @@
+"""`soho compile` and `soho domain convert`, run as a user runs them (a subprocess)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from planner.domain import read_ddl, read_pdl
+from tests.conftest import ONTOLOGIES, reference_file
+from tests.support_cli import run_soho
+
+GOLDEN = Path(__file__).resolve().parents[2] / "data" / "compiler"
+LUS = ONTOLOGIES / "lus_cell.owl"
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("compile-cli-cache")
+
+
+@pytest.mark.needs_java
+def test_compile_a_batch_writes_domain_problem_and_trace(tmp_path: Path, cache: Path) -> None:
+    domain, problem, trace = tmp_path / "d.ddl", tmp_path / "p.pdl", tmp_path / "t.json"
+    result = run_soho(
+        "compile", LUS, "--goal", "1121", "--goal", "0218", "--count", "2", "--worker", "Carla",
+        "-o", domain, "--problem", problem, "--trace", trace,
+        cache_dir=cache,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert "compiled 4 pallet(s) for Carla" in result.stderr
+    parsed = read_ddl(domain.read_text(encoding="utf-8"))
+    assert parsed.annotations.worker is not None
+    assert parsed.annotations.worker.handedness == "left"
+    goals = read_pdl(problem.read_text(encoding="utf-8"), parsed).goals
+    assert [g.value for g in goals] == ["goal_1121", "goal_1121", "goal_0218", "goal_0218"]
+    entries = json.loads(trace.read_text(encoding="utf-8"))["entries"]
+    assert {e["kind"] for e in entries} == {"state-variable", "value", "rule", "problem-token"}
+
+
+@pytest.mark.needs_java
+def test_compile_to_stdout_as_json_is_the_golden_domain(cache: Path) -> None:
+    result = run_soho(
+        "compile", LUS, "--goal", "1121", "--goal", "1121", "--worker", "worker_anna",
+        cache_dir=cache,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert result.stdout == (GOLDEN / "lus_1121x2_anna.json").read_text(encoding="utf-8")
+
+
+@pytest.mark.needs_java
+def test_unknown_worker_and_goal_exit_2_with_the_known_ones_and_a_fix(cache: Path) -> None:
+    result = run_soho("compile", LUS, "--goal", "1121", "--worker", "Dario", cache_dir=cache)
+    assert result.returncode == 2
+    assert "no worker 'Dario'" in result.stderr and "worker_carla (Carla)" in result.stderr
+    assert "hint:" in result.stderr and "Traceback" not in result.stderr
+    result = run_soho(
+        "compile", LUS, "--goal", "9999", "--worker", "Anna", "--occupied", "p3@x",
+        cache_dir=cache,
+    )  # fmt: skip
+    assert result.returncode == 2
+    assert "'x' is not a number of seconds" in result.stderr
+
+
+def test_domain_convert_ddl_to_json_and_back_and_problems_with_their_domain(
+    tmp_path: Path,
+) -> None:
+    ddl = GOLDEN / "lus_1121x2_anna.ddl"
+    as_json, back = tmp_path / "d.json", tmp_path / "d.ddl"
+    assert run_soho("domain", "convert", ddl, as_json).returncode == 0
+    assert as_json.read_text(encoding="utf-8") == (GOLDEN / "lus_1121x2_anna.json").read_text(
+        encoding="utf-8"
+    )
+    assert run_soho("domain", "convert", as_json, back).returncode == 0
+    assert back.read_text(encoding="utf-8") == ddl.read_text(encoding="utf-8")
+    problem_json = tmp_path / "p.json"
+    pdl = GOLDEN / "lus_1121x2_anna.pdl"
+    result = run_soho("domain", "convert", pdl, problem_json, "--domain", ddl)
+    assert result.returncode == 0, result.stderr
+    result = run_soho("domain", "convert", problem_json, tmp_path / "p.pdl", "--domain", as_json)
+    assert result.returncode == 0, result.stderr
+    assert (tmp_path / "p.pdl").read_text(encoding="utf-8") == pdl.read_text(encoding="utf-8")
+    missing = run_soho("domain", "convert", pdl, tmp_path / "x.json")
+    assert missing.returncode == 2 and "--domain" in missing.stderr
+    mixed = run_soho("domain", "convert", ddl, tmp_path / "x.pdl")
+    assert mixed.returncode == 2 and "holds a domain" in mixed.stderr
+
+
+@pytest.mark.needs_reference
+def test_domain_convert_reads_the_reference_ddl_and_reports_its_quirks(tmp_path: Path) -> None:
+    source = reference_file("platinum/prod_knowledge_cembre_v0.6.ddl")
+    result = run_soho("domain", "convert", source, tmp_path / "ref.json")
+    assert result.returncode == 0, result.stderr
+    assert "is declared again" in result.stderr
+    assert len(json.loads((tmp_path / "ref.json").read_text(encoding="utf-8"))["rules"]) == 177
