@@ -50,9 +50,22 @@ def build_annotations(
         for f, v in sorted(values[robot.iri].items(), key=_by_value):
             by_place.setdefault(prepared.locations(f), []).append(v)
         groups.extend((robot.component, place, tuple(names)) for place, names in by_place.items())
-    robot_side = tuple(groups)
+    by_location: dict[Iri, list[int]] = {}
+    for index, (_, place, _) in enumerate(groups):
+        for location in place:
+            by_location.setdefault(location, []).append(index)
     for human in humans:
         for f_human, v_human in sorted(values[human.iri].items(), key=_by_value):
+            # only robot values at or near the human value's locations can carry a risk
+            candidates = sorted(
+                {
+                    index
+                    for location in prepared.locations(f_human)
+                    for close in prepared.near(location, model.radius_m)
+                    for index in by_location.get(close, ())
+                }
+            )
+            robot_side = tuple(groups[i] for i in candidates)
             risks.extend(prepared.risk_row(human.component, f_human, v_human, robot_side, model))
     prefs = worker.preferences
     profile = WorkerAnnotation(

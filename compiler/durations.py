@@ -63,6 +63,12 @@ class WorkerDurations:
         self.worker = worker
         self.others = others
         self.diagnostics: list[CompileDiagnostic] = []
+        # statistics_for scans a tuple; index them once (a worker has one entry per function)
+        self._own = {s.function: s for s in worker.statistics}
+        self._theirs: dict[str, list[soho.FunctionStatistics]] = {}
+        for other in others:
+            for stats in other.statistics:
+                self._theirs.setdefault(stats.function, []).append(stats)
         self.omega = None if worker.expertise is None else worker.expertise.uncertainty_index
         if worker.expertise is None:
             self.diagnostics.append(
@@ -79,7 +85,7 @@ class WorkerDurations:
 
     def estimate(self, function: soho.Function) -> Estimate:
         """Return δ, ωδ and the source of δ for this worker and function."""
-        own = self.worker.statistics_for(function.iri)
+        own = self._own.get(function.iri)
         if own is not None and own.count > 0:
             delta, source, records = own.mean, DurationSource.OWN_RECORDS, own.count
         else:
@@ -89,9 +95,8 @@ class WorkerDurations:
 
     def _fallback(self, function: soho.Function) -> tuple[float, DurationSource, int]:
         total, count = 0.0, 0
-        for other in self.others:
-            stats = other.statistics_for(function.iri)
-            if stats is not None and stats.count > 0:
+        for stats in self._theirs.get(function.iri, ()):
+            if stats.count > 0:
                 total += stats.mean * stats.count
                 count += stats.count
         if count:

@@ -97,14 +97,11 @@ class Layout:
         self.norms: dict[Iri, NormPlan] = {}
         self.occupancy: dict[Iri, Occupancy] = {}
         for structure in self.structures:
-            self.occupancy[structure.goal.iri] = Occupancy(
-                knowledge=knowledge,
-                binary=self.binary,
-                order=structure.order,
-                children=self.children,
-                locations_of=prepared.locations,
-                diagnostics=diagnostics,
+            occupancy = prepared.occupancy(
+                structure.goal.iri, structure.order, self.binary, self.children
             )
+            self.occupancy[structure.goal.iri] = occupancy
+            diagnostics.extend(occupancy.diagnostics)
             for iri in structure.order:
                 task = knowledge.tasks[iri]
                 if iri in self.norms:
@@ -174,18 +171,20 @@ class Layout:
         self.goal_line = ("Goal", "goals")
         goal_scope = NameScope((IDLE,))
         self.goal_values = {
-            s.goal.iri: goal_scope.allocate(short(s.goal.iri)) for s in self.structures
+            s.goal.iri: self._name(goal_scope, short(s.goal.iri), s.goal.iri)
+            for s in self.structures
         }
         self.levels: list[tuple[Iri, int, str, dict[Iri, str]]] = []  # goal, level, comp, values
         self.task_ref: dict[tuple[Iri, Iri], Ref] = {}
         for structure in self.structures:
-            for level in range(structure.level_count):
-                tasks = sorted(t for t, lv in structure.levels.items() if lv == level)
-                if not tasks:
-                    continue
+            by_level: dict[int, list[Iri]] = {}
+            for task, level in structure.levels.items():
+                by_level.setdefault(level, []).append(task)
+            for level in sorted(by_level):
+                tasks = sorted(by_level[level])
                 component = scope.allocate(f"Production_{short(structure.goal.iri)}_L{level}")
                 values_scope = NameScope((IDLE,))
-                names = {t: values_scope.allocate(short(t)) for t in tasks}
+                names = {t: self._name(values_scope, short(t), t) for t in tasks}
                 self.levels.append((structure.goal.iri, level, component, names))
                 for task, name in names.items():
                     self.task_ref[structure.goal.iri, task] = Ref(component, "tasks", name)
@@ -193,9 +192,25 @@ class Layout:
         for location in sorted(
             (loc for loc in self.knowledge.locations if loc.binary), key=lambda x: (x.label, x.iri)
         ):
-            component = scope.allocate(location.label or short(location.iri))
+            component = self._name(scope, location.label or short(location.iri), location.iri)
             self.binary[location.iri] = LocationLine(location, component, "state")
         self.location_lines = tuple(self.binary.values())
+
+    def _name(self, scope: NameScope, wanted: str, iri: Iri) -> str:
+        name = scope.allocate(wanted)
+        if name != wanted:
+            self.diagnostics.append(
+                CompileDiagnostic(
+                    Severity.INFO,
+                    DiagnosticCode.NAME_CHANGED,
+                    f"{short(iri)} is called {name!r} in the domain: {wanted!r} is not a DDL "
+                    "identifier or is taken",
+                    (iri,),
+                    hint="use letters, digits, '_' and '-' in names (procedure names, labels), "
+                    "unique per timeline",
+                )
+            )
+        return name
 
     def _name_agent_values(self) -> None:
         used: dict[Iri, set[Iri]] = {a.iri: set() for a in self.agents}
@@ -214,7 +229,9 @@ class Layout:
             names: dict[Iri, str] = {}
             for function in sorted(used[agent.iri]):
                 info = self.knowledge.functions[function]
-                names[function] = scope.allocate(info.procedure_name or short(function))
+                names[function] = self._name(
+                    scope, info.procedure_name or short(function), function
+                )
                 self.function_ref[agent.iri, function] = Ref(
                     agent.component, agent.timeline, names[function]
                 )

@@ -52,9 +52,10 @@ class Occupancy:
         order: tuple[Iri, ...],
         children: Mapping[Iri, tuple[Iri, ...]],
         locations_of: Callable[[Iri], tuple[Iri, ...]],
-        diagnostics: list[CompileDiagnostic],
     ) -> None:
         tasks = knowledge.tasks
+        self.diagnostics: list[CompileDiagnostic] = []
+        diagnostics = self.diagnostics
         self.uses: dict[Iri, frozenset[Iri]] = {}
         for iri in reversed(order):  # children first
             found: set[Iri] = set()

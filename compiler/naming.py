@@ -30,6 +30,9 @@ class NameScope:
 
     def allocate(self, wanted: str) -> str:
         """Return `wanted` (sanitized) or the first free variant of it, and reserve it."""
+        if wanted not in self._taken and IDENTIFIER.match(wanted) and wanted[0] != "_":
+            self._taken.add(wanted)
+            return wanted
         base = identifier(wanted)
         name = base
         k = 2

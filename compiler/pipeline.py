@@ -8,7 +8,9 @@ state variables (`layout`), emit the rules (`rules`, `norms`, `locations`), buil
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import contextlib
+import gc
+from collections.abc import Iterator, Sequence
 
 import soho
 from compiler.assignment import AgentLine, Assignments, can_perform
@@ -51,6 +53,12 @@ class Compiler:
         options: CompileOptions = CompileOptions(),  # noqa: B008 - frozen, so sharing is safe
     ) -> CompilationResult:
         """Compile the goals (a batch of pallets) for one worker; see `compiler.compile`."""
+        with _collection_paused():
+            return self._compile(goals, worker, options)
+
+    def _compile(
+        self, goals: Sequence[GoalRequest | str], worker: str, options: CompileOptions
+    ) -> CompilationResult:
         knowledge, prepared = self.knowledge, self._prepared
         requests = [g if isinstance(g, GoalRequest) else GoalRequest(g) for g in goals]
         if not requests:
@@ -144,6 +152,20 @@ def compile(
     base many times, keep a `Compiler`.
     """
     return Compiler(knowledge).compile(goals, worker, options=options)
+
+
+@contextlib.contextmanager
+def _collection_paused() -> Iterator[None]:
+    # A compile allocates many small objects and no reference cycles; the cyclic collector's
+    # full passes over a growing heap made it superlinear (10,000 tasks: 2.9 s instead of
+    # 1.3 s). Pause it for the duration and restore the caller's setting.
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _idle_worker(profile: soho.WorkerProfile, goals: Sequence[soho.Goal]) -> WorkerCannotWorkError:

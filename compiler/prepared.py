@@ -3,10 +3,11 @@ task graphs and their levels, norm plans, function locations, location-pair risk
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import soho
-from compiler.locations import function_locations, risk_between
+from compiler.locations import LocationLine, Occupancy, function_locations, risk_between
 from compiler.norms import NormPlan, plan_norms
 from compiler.options import RiskModel
 from compiler.structure import GoalStructure, TaskGraph
@@ -28,6 +29,9 @@ class Prepared:
         self._locations: dict[Iri, tuple[Iri, ...]] = {}
         self._risks: dict[tuple[tuple[Iri, ...], tuple[Iri, ...], RiskModel], float] = {}
         self._rows: dict[tuple[object, ...], tuple[RiskEntry, ...]] = {}
+        self._near: dict[tuple[Iri, float], tuple[Iri, ...]] = {}
+        self._occupancy: dict[tuple[object, ...], Occupancy] = {}
+        self._grids: dict[float, dict[tuple[int, int, int], list[Iri]]] = {}
         self._poses: Mapping[Iri, soho.Pose] = {
             loc.iri: loc.pose for loc in knowledge.locations if loc.pose is not None
         }
@@ -70,6 +74,27 @@ class Prepared:
             )
         return plan
 
+    def occupancy(
+        self,
+        goal: Iri,
+        order: tuple[Iri, ...],
+        binary: Mapping[Iri, LocationLine],
+        children: Mapping[Iri, tuple[Iri, ...]],
+    ) -> Occupancy:
+        """Return the occupancy ownership of one goal's feasible tasks (`order`); the feasible
+        tasks determine the feasible constituents, so they key the cache."""
+        key = (goal, order, tuple((loc, line.component) for loc, line in binary.items()))
+        found = self._occupancy.get(key)
+        if found is None:
+            found = self._occupancy[key] = Occupancy(
+                knowledge=self.knowledge,
+                binary=binary,
+                order=order,
+                children=children,
+                locations_of=self.locations,
+            )
+        return found
+
     def locations(self, function: Iri) -> tuple[Iri, ...]:
         """Return the locations a function requires."""
         found = self._locations.get(function)
@@ -110,3 +135,44 @@ class Prepared:
             human = ValueRef(component, value)
             row = self._rows[key] = tuple(RiskEntry(human, ValueRef(c, v), r) for c, v, r in found)
         return row
+
+    def near(self, location: Iri, radius_m: float) -> tuple[Iri, ...]:
+        """Return the location and every location whose pose is closer than `radius_m`."""
+        key = (location, radius_m)
+        found = self._near.get(key)
+        if found is not None:
+            return found
+        pose = self._poses.get(location)
+        if pose is None or radius_m <= 0:
+            found = (location,)
+        else:
+            grid = self._grid(radius_m)
+            cx, cy, cz = _cell(pose, radius_m)
+            close = {location}
+            for dx in (-1, 0, 1):
+                for dy in (-1, 0, 1):
+                    for dz in (-1, 0, 1):
+                        for other in grid.get((cx + dx, cy + dy, cz + dz), ()):
+                            if math.dist(_xyz(pose), _xyz(self._poses[other])) < radius_m:
+                                close.add(other)
+            found = tuple(sorted(close))
+        self._near[key] = found
+        return found
+
+    def _grid(self, radius_m: float) -> dict[tuple[int, int, int], list[Iri]]:
+        # Buckets of side `radius_m`: a neighbour closer than the radius is in an adjacent one.
+        grid = self._grids.get(radius_m)
+        if grid is None:
+            grid = self._grids[radius_m] = {}
+            for iri, pose in sorted(self._poses.items()):
+                grid.setdefault(_cell(pose, radius_m), []).append(iri)
+        return grid
+
+
+def _xyz(pose: soho.Pose) -> tuple[float, float, float]:
+    return (pose.position.x, pose.position.y, pose.position.z)
+
+
+def _cell(pose: soho.Pose, size: float) -> tuple[int, int, int]:
+    x, y, z = _xyz(pose)
+    return (math.floor(x / size), math.floor(y / size), math.floor(z / size))

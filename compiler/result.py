@@ -25,12 +25,10 @@ class DiagnosticCode(StrEnum):
     NO_UNCERTAINTY = "no-duration-uncertainty"
     CLAMPED_TO_HORIZON = "clamped-to-horizon"
     ALTERNATIVE_DROPPED = "alternative-dropped"
-    EXPERTISE_MISMATCH = "expertise-mismatch"
     NORM_IGNORED = "norm-ignored"
     OCCUPANCY_UNCOVERED = "occupancy-not-exclusive"
     SUPPORT_TOO_SHORT = "support-too-short"
     NAME_CHANGED = "name-changed"
-    UNUSED_OCCUPANCY = "unused-occupancy"
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,7 +7,8 @@ agents' timelines. Each goal gets its own levels, so a task shared by two goals 
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import heapq
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import networkx as nx
@@ -170,7 +171,7 @@ class TaskGraph:
     # --- queries ------------------------------------------------------------------------
     def topological_order(self) -> tuple[Iri, ...]:
         """Return every node, parents before children, ties broken by IRI."""
-        return tuple(nx.lexicographical_topological_sort(self.graph))
+        return tuple(topological(self.graph.nodes, self.graph.succ))
 
     def children(self, iri: Iri) -> tuple[Iri, ...]:
         """Return a task's constituents, sorted by IRI."""
@@ -191,18 +192,17 @@ class TaskGraph:
         reachable = set(roots)
         for root in roots:
             reachable |= nx.descendants(self.graph, root)
-        sub = self.graph.subgraph(reachable)
-        functions = self.knowledge.tasks
+        tasks = self.knowledge.tasks
         order = [
             iri
-            for iri in nx.lexicographical_topological_sort(sub)
-            if functions[iri].kind is not soho.TaskKind.FUNCTION
+            for iri in topological(reachable, self.graph.succ)
+            if tasks[iri].kind is not soho.TaskKind.FUNCTION
         ]
         levels: dict[Iri, int] = dict.fromkeys(roots, 0)
         for iri in order:
             level = levels.setdefault(iri, 0)
-            for child in sub.successors(iri):
-                if functions[child].kind is not soho.TaskKind.FUNCTION:
+            for child in self.graph.succ[iri]:
+                if tasks[child].kind is not soho.TaskKind.FUNCTION:
                     levels[child] = max(levels.get(child, 0), level + 1)
         return GoalStructure(
             goal=goal,
@@ -210,6 +210,29 @@ class TaskGraph:
             order=tuple(order),
             levels=levels,
             functions=tuple(
-                sorted(i for i in reachable if functions[i].kind is soho.TaskKind.FUNCTION)
+                sorted(i for i in reachable if tasks[i].kind is soho.TaskKind.FUNCTION)
             ),
         )
+
+
+def topological(nodes: Iterable[Iri], successors: Mapping[Iri, Iterable[Iri]]) -> list[Iri]:
+    """Return `nodes` parents first, ties broken by IRI (Kahn's algorithm with a heap), over
+    the edges among them; O(n log n + e)."""
+    members = set(nodes)
+    indegree = dict.fromkeys(members, 0)
+    for node in members:
+        for child in successors[node]:
+            if child in members:
+                indegree[child] += 1
+    ready = [n for n, d in indegree.items() if d == 0]
+    heapq.heapify(ready)
+    order = []
+    while ready:
+        node = heapq.heappop(ready)
+        order.append(node)
+        for child in successors[node]:
+            if child in members:
+                indegree[child] -= 1
+                if indegree[child] == 0:
+                    heapq.heappush(ready, child)
+    return order

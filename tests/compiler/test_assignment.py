@@ -166,3 +166,20 @@ def test_a_request_error_is_a_compile_error_with_a_fix() -> None:
     with pytest.raises(compiler.RequestError, match="count 0 must be at least 1") as caught:
         compiler.GoalRequest("J1", count=0)
     assert isinstance(caught.value, compiler.CompileError) and caught.value.hint
+
+
+def test_names_that_are_not_identifiers_or_clash_are_changed_and_reported() -> None:
+    builder = station()
+    builder.functions[iri("f_finish")] = replace(
+        builder.functions[iri("f_finish")], procedure_name="f-place"
+    )
+    builder.functions[iri("f_screw_h")] = replace(
+        builder.functions[iri("f_screw_h")], procedure_name="_screw by hand"
+    )
+    result = compiler.compile(builder.build(), ["job"], "novice")
+    assert _worker_values(result) == ["f-place", "f-place-2", "screw_by_hand"]
+    changed = {
+        d.iris[0] for d in result.diagnostics if d.code is compiler.DiagnosticCode.NAME_CHANGED
+    }
+    # allocation follows function IRIs: f_finish takes "f-place" first, f_place gets "-2"
+    assert changed == {iri("f_place"), iri("f_screw_h")}
