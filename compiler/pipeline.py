@@ -16,6 +16,7 @@ import soho
 from compiler.assignment import AgentLine, Assignments, can_perform
 from compiler.errors import (
     InfeasibleTaskError,
+    RequestError,
     UnknownGoalError,
     UnknownWorkerError,
     WorkerCannotWorkError,
@@ -106,6 +107,14 @@ class Compiler:
                 pallets, weights, tuple(occupied.values()), options.time_unit_seconds
             )
         )
+        for pallet in pallets:
+            if layout.units_up(pallet.request.release) >= horizon:
+                raise RequestError(
+                    f"pallet {pallet.token} is released at {pallet.request.release:g} s, at or "
+                    f"after the horizon ({horizon} time units)",
+                    hint="give a longer horizon, or leave it unset to derive it from the problem",
+                    iris=(pallet.goal.iri,),
+                )
         state_variables = layout.state_variables(horizon)
         rules = layout.rules()
         domain = Domain(

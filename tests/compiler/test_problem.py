@@ -77,3 +77,13 @@ def test_bad_requests_are_request_errors() -> None:
         compiler.GoalRequest("J1", release=10.0, deadline=5.0)
     with pytest.raises(compiler.RequestError, match="time unit"):
         compiler.CompileOptions(time_unit_seconds=0.0)
+
+
+def test_a_release_beyond_a_given_horizon_is_an_error() -> None:
+    with pytest.raises(compiler.RequestError, match="at or after the horizon"):
+        compiler.compile(
+            station().build(),
+            [compiler.GoalRequest("J1", release=500.0)],
+            "novice",
+            options=compiler.CompileOptions(horizon=400.0),
+        )
