@@ -77,13 +77,13 @@ def run_compile(args: argparse.Namespace) -> int:
             f"--count {args.count} must be at least 1", hint="ask for one pallet or more"
         )
     fmt = args.format or _format_of(args.output)
-    options = compiler.CompileOptions(
-        state=compiler.CellState(tuple(_occupancy(text) for text in args.occupied)),
-        horizon=args.horizon,
-    )
-    goals = [compiler.GoalRequest(g, count=args.count) for g in args.goal]
     knowledge = _load_and_reason(args).knowledge()
     try:
+        options = compiler.CompileOptions(
+            state=compiler.CellState(tuple(_occupancy(text) for text in args.occupied)),
+            horizon=args.horizon,
+        )
+        goals = [compiler.GoalRequest(g, count=args.count) for g in args.goal]
         result = compiler.compile(knowledge, goals, args.worker, options=options)
     except compiler.CompileError as error:
         raise CliError(error.reason, hint=error.hint) from None

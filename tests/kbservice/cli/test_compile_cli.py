@@ -94,3 +94,55 @@ def test_domain_convert_reads_the_reference_ddl_and_reports_its_quirks(tmp_path:
     assert result.returncode == 0, result.stderr
     assert "is declared again" in result.stderr
     assert len(json.loads((tmp_path / "ref.json").read_text(encoding="utf-8"))["rules"]) == 177
+
+
+MINI = Path(__file__).resolve().parents[2] / "data" / "soho" / "mini_cell.ttl"
+
+
+def _variant(tmp_path: Path, name: str, old: str, new: str) -> Path:
+    text = MINI.read_text(encoding="utf-8")
+    assert old in text
+    path = tmp_path / f"{name}.ttl"
+    path.write_text(text.replace(old, new), encoding="utf-8")
+    return path
+
+
+@pytest.mark.needs_java
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("name", "old", "new", "worker", "expected"),
+    [
+        (
+            "cycle",
+            ":mount a soho:DisjunctiveComplexTask , owl:NamedIndividual ; dul:hasConstituent "
+            ":mount_h , :mount_r .",
+            ":mount a soho:DisjunctiveComplexTask , owl:NamedIndividual ; dul:hasConstituent "
+            ":mount_h , :mount_r , :process .",
+            "bob",
+            "the task tree has a cycle: mount → process → mount",
+        ),
+        (
+            "dangling",
+            "soho:isFirstTask :mount ; soho:isSecondTask :check .",
+            "soho:isFirstTask :mount ; soho:isSecondTask :mount_h .",
+            "bob",
+            "norm norm1 describes process but names mount_h, which is not a constituent",
+        ),
+        (
+            "idle",
+            ":piece a soho:SimpleWorkpiece",
+            ":carl a soho:WorkOperator , owl:NamedIndividual ; soho:hasExpertiseLevel "
+            "soho:novice .\n:piece a soho:SimpleWorkpiece",
+            "carl",
+            "worker carl can perform none of the functions that goal need",
+        ),
+    ],
+)
+def test_hostile_files_give_a_clear_error_and_exit_2(
+    tmp_path: Path, cache: Path, name: str, old: str, new: str, worker: str, expected: str
+) -> None:
+    path = _variant(tmp_path, name, old, new)
+    result = run_soho("compile", path, "--goal", "goal", "--worker", worker, cache_dir=cache)
+    assert result.returncode == 2, result.stderr
+    assert expected in result.stderr
+    assert "hint:" in result.stderr and "Traceback" not in result.stderr
