@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import contextlib
 import gc
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 
 import soho
 from compiler.assignment import AgentLine, Assignments, can_perform
@@ -188,8 +188,8 @@ def _idle_worker(profile: soho.WorkerProfile, goals: Sequence[soho.Goal]) -> Wor
     )
 
 
-def _known(iris: object) -> str:
-    names = sorted({short(i) for i in iris})  # type: ignore[attr-defined]
+def _known(iris: Iterable[str]) -> str:
+    names = sorted({short(i) for i in iris})
     return ", ".join(names) or "none"
 
 
@@ -268,7 +268,7 @@ def _check_feasible(
             stack.extend(sorted((c for c in task.constituents if c not in feasible), reverse=True))
     functions = sorted({f for t in blocking for f in assignments.unperformable.get(t, ())})
     who = ", ".join(short(a.iri) for a in agents)
-    details = "; ".join(_why_not(knowledge.functions[f], agents) for f in functions[:6])
+    details = "; ".join(_why_not(knowledge.functions[f]) for f in functions[:6])
     raise InfeasibleTaskError(
         f"goal {short(structure.goal.iri)} cannot be achieved by {who}: nobody can do "
         + ", ".join(short(t) for t in blocking[:6])
@@ -280,7 +280,7 @@ def _check_feasible(
     )
 
 
-def _why_not(function: soho.Function, agents: tuple[AgentLine, ...]) -> str:
+def _why_not(function: soho.Function) -> str:
     performers = ", ".join(short(p.agent) for p in function.performers) or "no agent"
     reason = f"{short(function.iri)} can be performed by {performers}"
     if function.min_expertise is not None:
