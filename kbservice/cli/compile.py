@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from kbservice.cli.knowledge import _add_loading_options, _load_and_reason
+from kbservice.cli.knowledge import add_loading_options, load_and_reason
 from kbservice.cli.main import EXIT_OK, CliError
 
 _FORMATS = ("json", "ddl")
@@ -24,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "worker durations follow the worker's own history (Eq. 4). Goals and workers are named "
         "by IRI, local name or label. Exit 0 on success, 2 with the IRI and a fix otherwise.",
     )
-    _add_loading_options(compile_)
+    add_loading_options(compile_)
     compile_.add_argument(
         "--goal", action="append", required=True, metavar="G", help="a goal; repeat for a batch"
     )
@@ -77,16 +77,13 @@ def run_compile(args: argparse.Namespace) -> int:
             f"--count {args.count} must be at least 1", hint="ask for one pallet or more"
         )
     fmt = args.format or _format_of(args.output)
-    knowledge = _load_and_reason(args).knowledge()
-    try:
-        options = compiler.CompileOptions(
-            state=compiler.CellState(tuple(_occupancy(text) for text in args.occupied)),
-            horizon=args.horizon,
-        )
-        goals = [compiler.GoalRequest(g, count=args.count) for g in args.goal]
-        result = compiler.compile(knowledge, goals, args.worker, options=options)
-    except compiler.CompileError as error:
-        raise CliError(error.reason, hint=error.hint) from None
+    knowledge = load_and_reason(args).knowledge()
+    options = compiler.CompileOptions(
+        state=compiler.CellState(tuple(_occupancy(text) for text in args.occupied)),
+        horizon=args.horizon,
+    )
+    goals = [compiler.GoalRequest(g, count=args.count) for g in args.goal]
+    result = compiler.compile(knowledge, goals, args.worker, options=options)
     for diagnostic in result.diagnostics:
         if args.verbose or diagnostic.severity is compiler.Severity.WARNING:
             print(f"{diagnostic.severity.value}: {diagnostic.message}", file=sys.stderr)

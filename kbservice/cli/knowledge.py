@@ -24,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "capability rules, and check everything the compiler relies on. Exit 0 if valid, 1 with "
         "violations, 2 if a file cannot be read or is inconsistent.",
     )
-    _add_loading_options(validate)
+    add_loading_options(validate)
     validate.add_argument("--json", action="store_true", help="print the report as JSON")
     validate.set_defaults(handler=run_validate)
 
@@ -32,7 +32,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "inspect",
         help="show the reasoned knowledge: goals, functions, agents, workers, locations",
     )
-    _add_loading_options(inspect)
+    add_loading_options(inspect)
     inspect.add_argument("--json", action="store_true", help="print one JSON object")
     inspect.set_defaults(handler=run_inspect)
 
@@ -41,7 +41,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     doctor.set_defaults(handler=run_doctor)
 
 
-def _add_loading_options(parser: argparse.ArgumentParser) -> None:
+def add_loading_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "files",
         nargs="+",
@@ -68,7 +68,7 @@ def _add_loading_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--cache-dir", type=Path, help="reasoning cache folder")
 
 
-def _load_and_reason(args: argparse.Namespace) -> Any:
+def load_and_reason(args: argparse.Namespace) -> Any:
     import soho
 
     kb = soho.load(
@@ -80,7 +80,7 @@ def _load_and_reason(args: argparse.Namespace) -> Any:
 
 def run_validate(args: argparse.Namespace) -> int:
     """Validate the files; print violations with file, line, rule and fix."""
-    kb = _load_and_reason(args)
+    kb = load_and_reason(args)
     report = kb.validate()
     knowledge = kb.knowledge()
     if args.json:
@@ -121,7 +121,7 @@ def run_validate(args: argparse.Namespace) -> int:
 
 def run_inspect(args: argparse.Namespace) -> int:
     """Print the reasoned knowledge, as a summary or as JSON."""
-    kb = _load_and_reason(args)
+    kb = load_and_reason(args)
     knowledge = kb.knowledge()
     if args.json:
         print(json.dumps(knowledge_json(knowledge), indent=2, ensure_ascii=False))

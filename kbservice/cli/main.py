@@ -92,9 +92,15 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def report_error(error: BaseException) -> int:
     """Print an error for a user and return its exit code."""
+    from compiler import CompileError
     from planner.domain import DomainError
     from soho.errors import SohoError
 
+    if isinstance(error, CompileError):
+        print(f"soho: error: {error.reason}", file=sys.stderr)
+        if error.hint:
+            print(f"  hint: {error.hint}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
     if isinstance(error, SohoError | DomainError | CliError):
         print(f"soho: error: {error}", file=sys.stderr)
         hint = getattr(error, "hint", "")

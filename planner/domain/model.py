@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections import Counter
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from enum import StrEnum
@@ -222,6 +223,8 @@ class StateVariable:
     role: TimelineRole
     values: tuple[Value, ...]
     type_name: str
+    # Name → value index, built once: lookups are on the hot path of validation and solving.
+    _by_name: dict[str, Value] = field(init=False, repr=False, compare=False, hash=False)
 
     def __post_init__(self) -> None:
         for kind, name in (
@@ -232,11 +235,12 @@ class StateVariable:
             _check_identifier(kind, name)
         if not self.values:
             raise DomainError(f"state variable {self.component}: it has no values")
-        names = [v.name for v in self.values]
-        duplicates = sorted({n for n in names if names.count(n) > 1})
+        by_name: dict[str, Value] = {}
+        duplicates = sorted({v.name for v in self.values if by_name.setdefault(v.name, v) is not v})
         if duplicates:
             raise DomainError(f"state variable {self.component}: duplicate values {duplicates}")
-        known = set(names)
+        object.__setattr__(self, "_by_name", by_name)
+        known = by_name
         for value in self.values:
             unknown = [s for s in value.successor_names if s not in known]
             if unknown:
@@ -247,14 +251,14 @@ class StateVariable:
 
     def value(self, name: str) -> Value:
         """Return the value called `name`; raise DomainError naming the state variable if absent."""
-        for value in self.values:
-            if value.name == name:
-                return value
-        raise DomainError(f"state variable {self.component} has no value {name!r}")
+        value = self._by_name.get(name)
+        if value is None:
+            raise DomainError(f"state variable {self.component} has no value {name!r}")
+        return value
 
     def has_value(self, name: str) -> bool:
         """Return whether `name` is one of the values."""
-        return any(v.name == name for v in self.values)
+        return name in self._by_name
 
 
 class RelationKind(StrEnum):
@@ -552,8 +556,8 @@ class Domain:
             raise DomainError(
                 f"domain {self.name}: horizon {self.horizon} must exceed origin {self.origin}"
             )
-        components = [sv.component for sv in self.state_variables]
-        duplicates = sorted({c for c in components if components.count(c) > 1})
+        counts = Counter(sv.component for sv in self.state_variables)
+        duplicates = sorted(c for c, n in counts.items() if n > 1)
         if duplicates:
             raise DomainError(f"domain {self.name}: components {duplicates} are declared twice")
         by_type: dict[str, StateVariable] = {}
