@@ -3,6 +3,8 @@ spline that leaves the checked polyline is refitted or replaced by the exact pol
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -21,7 +23,7 @@ def _random_walk(seed: int, n: int) -> np.ndarray:
 
 def _distance_to_polyline(q: np.ndarray, polyline: np.ndarray) -> float:
     best = np.inf
-    for a, b in zip(polyline[:-1], polyline[1:], strict=True):
+    for a, b in itertools.pairwise(polyline):
         d = b - a
         t = np.clip(np.dot(q - a, d) / max(np.dot(d, d), 1e-12), 0.0, 1.0)
         best = min(best, float(np.linalg.norm(q - (a + t * d))))
