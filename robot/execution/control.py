@@ -1,0 +1,198 @@
+"""The 500 Hz control loop on simulated time, scaled by speed-and-separation monitoring.
+
+Each tick (dt = 2 ms of simulated time): move the avatar along its path, put the robot at the
+trajectory's point τ, measure the separation and the witness point's approach speed (nominal,
+unscaled velocity q̇(τ)), ask the monitor for the override s, check contacts, then advance
+τ ← τ + s·dt. The robot thus follows the planned path exactly, only slower or stopped.
+
+Python on a shared VM cannot promise wall-clock deadlines, which is why time is simulated. The
+loop still measures each tick's compute time and counts overruns of the 2 ms budget, and by
+default treats an overrun as a fault (the monitor stops the robot for that tick). Compute time is
+the control thread's CPU time, not wall time: what a tick would cost on a dedicated controller
+core, unaffected by other processes competing for this machine (which would otherwise make the
+simulated outcome depend on the host's load).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+import numpy as np
+from numpy.typing import NDArray
+
+from robot.scene.avatar import AvatarPath
+from robot.scene.collision import Contact
+from robot.scene.world import CellWorld
+from robot.ssm import SeparationSensor, SpeedMonitor, SSMParameters
+from robot.timing.trajectory import TimedTrajectory
+
+FloatArray = NDArray[np.float64]
+
+
+class ExecutionStatus(StrEnum):
+    """How one trajectory's execution ended."""
+
+    COMPLETED = "completed"
+    STOPPED = "stopped"  # a stop was requested; the robot halted where it was
+    COLLISION = "collision"  # a contact with an obstacle (not the worker) was detected
+    TIMEOUT = "timeout"  # held up (slowed or stopped) longer than allowed
+
+
+@dataclass(frozen=True, slots=True)
+class ControlSettings:
+    """Rate, budget and limits of the control loop."""
+
+    rate_hz: float = 500.0
+    tick_budget_s: float = 0.002  # CPU time allowed per tick
+    overrun_is_fault: bool = True  # an overrun stops the robot for that tick (fail-safe)
+    check_contacts: bool = True
+    max_wait_s: float = 30.0  # simulated time beyond nominal before giving up (TIMEOUT)
+    record_every: int = 10  # ticks between recorded tool-point samples
+
+
+@dataclass(frozen=True, slots=True)
+class ExecutionReport:
+    """What happened while executing one trajectory (times are simulated seconds)."""
+
+    status: ExecutionStatus
+    start_time_s: float
+    duration_s: float
+    nominal_duration_s: float
+    ticks: int
+    overruns: int
+    min_separation_m: float
+    safety_stops: int  # times the override fell to 0 while the robot still had to move
+    stopped_time_s: float
+    mean_override: float
+    contacts: tuple[Contact, ...]
+    worker_contacts: int  # ticks on which the robot touched the worker avatar
+    final_configuration: FloatArray
+    tcp_path: FloatArray = field(default_factory=lambda: np.empty((0, 3)))
+    max_tick_s: float = 0.0  # the longest tick's compute (CPU) time
+
+    @property
+    def end_time_s(self) -> float:
+        """Return the simulated time at which execution ended."""
+        return self.start_time_s + self.duration_s
+
+
+class ControlLoop:
+    """Executes timed trajectories in a world, with one persistent speed monitor."""
+
+    def __init__(
+        self,
+        world: CellWorld,
+        *,
+        params: SSMParameters | None = None,
+        settings: ControlSettings | None = None,
+    ) -> None:
+        self.world = world
+        self.params = params or SSMParameters()
+        self.settings = settings or ControlSettings()
+        self.monitor = SpeedMonitor(self.params)
+        self._sensor: SeparationSensor | None = None
+        if world.avatar is not None:
+            self._sensor = SeparationSensor(
+                world.sim.client, world.robot, world.collision_links, world.avatar.body
+            )
+        self._last_override = 0.0  # the monitor starts stopped
+        movable = world.movable_indices
+        self._slots = [movable.index(j) for j in world.joint_indices]
+        self._velocity = np.zeros(len(movable))
+
+    def run(
+        self,
+        trajectory: TimedTrajectory,
+        *,
+        start_time_s: float,
+        avatar_path: AvatarPath | None = None,
+        stop_requested: Callable[[], bool] | None = None,
+    ) -> ExecutionReport:
+        """Execute `trajectory` from simulated time `start_time_s`; see the module docstring."""
+        settings = self.settings
+        world = self.world
+        dt = 1.0 / settings.rate_hz
+        nominal = trajectory.duration
+        deadline = start_time_s + nominal + settings.max_wait_s
+        t = start_time_s
+        tau = 0.0
+        ticks = overruns = stops = worker_contacts = 0
+        stopped_time = override_sum = max_tick = 0.0
+        min_separation = math.inf
+        previous_override = self._last_override
+        overran = False
+        tcp: list[FloatArray] = []
+        contacts: tuple[Contact, ...] = ()
+        status = ExecutionStatus.COMPLETED
+        while True:
+            tick_started = time.thread_time()
+            if stop_requested is not None and stop_requested():
+                status = ExecutionStatus.STOPPED
+                break
+            if avatar_path is not None:
+                world.set_avatar(avatar_path.pose_at(t))
+            q, qd = trajectory.state_at(tau)
+            world.set_configuration(q)
+            if self._sensor is not None:
+                self._velocity[self._slots] = qd
+                measurement = self._sensor.measure(self._velocity.tolist(), now_s=t)
+                min_separation = min(min_separation, measurement.distance_m)
+                override = self.monitor.update(t, measurement)
+                if measurement.distance_m <= 0.0:
+                    worker_contacts += 1
+            else:
+                override = 1.0  # no worker in this world: nothing to monitor
+            if settings.check_contacts:
+                found = world.contacts(first_only=True)
+                if found:
+                    contacts = tuple(found)
+                    status = ExecutionStatus.COLLISION
+                    break
+            if ticks % settings.record_every == 0:
+                tcp.append(world.link_transform(world.gripper_tcp_link)[:3, 3])
+            remaining = nominal - tau
+            if override <= 0.0 and remaining > 0.0:
+                stopped_time += dt
+                if previous_override > 0.0 and not overran:
+                    stops += 1  # a stop the law asked for (overrun stops are counted apart)
+            previous_override = override
+            override_sum += override
+            ticks += 1
+            if remaining <= 1e-12:
+                break
+            tau = min(tau + override * dt, nominal)
+            t += dt
+            if t > deadline:
+                status = ExecutionStatus.TIMEOUT
+                break
+            elapsed = time.thread_time() - tick_started
+            max_tick = max(max_tick, elapsed)
+            overran = elapsed > settings.tick_budget_s
+            if overran:
+                overruns += 1
+                if settings.overrun_is_fault:
+                    self.monitor.report_overrun(t)
+                    previous_override = 0.0
+        tcp.append(world.link_transform(world.gripper_tcp_link)[:3, 3])
+        self._last_override = previous_override
+        return ExecutionReport(
+            status=status,
+            start_time_s=start_time_s,
+            duration_s=t - start_time_s,
+            nominal_duration_s=nominal,
+            ticks=ticks,
+            overruns=overruns,
+            min_separation_m=min_separation,
+            safety_stops=stops,
+            stopped_time_s=stopped_time,
+            mean_override=override_sum / ticks if ticks else 0.0,
+            contacts=contacts,
+            worker_contacts=worker_contacts,
+            final_configuration=world.configuration,
+            tcp_path=np.vstack(tcp),
+            max_tick_s=max_tick,
+        )
