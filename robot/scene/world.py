@@ -208,6 +208,10 @@ class CellWorld:
                     )
         if state.held != self.state.held:
             if self._bodies.held is not None:
+                # PyBullet reuses body ids and keeps filter pairs of removed bodies: switch the
+                # held piece's allowances back on first, or the next body with its id would
+                # silently be unable to collide with the gripper.
+                self._set_gripper_filter(self._bodies.held, enabled=True)
                 self.sim.remove_body(self._bodies.held)
                 self._bodies.held = None
             if state.held is not None:
@@ -376,9 +380,14 @@ class CellWorld:
                 physicsClientId=client,
             )
         )
-        for link in (self.link_index["tool0"], *self.finger_indices):
-            pb.setCollisionFilterPair(body, self.robot, -1, link, 0, physicsClientId=client)
+        self._set_gripper_filter(body, enabled=False)
         return body
+
+    def _set_gripper_filter(self, body: int, *, enabled: bool) -> None:
+        for link in (self.link_index["tool0"], *self.finger_indices):
+            pb.setCollisionFilterPair(
+                body, self.robot, -1, link, int(enabled), physicsClientId=self.sim.client
+            )
 
     def _name(self, body: int, link: int) -> str:
         if body == self.robot:

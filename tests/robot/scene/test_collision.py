@@ -115,3 +115,21 @@ def test_pieces_appear_and_disappear_with_the_state(world: CellWorld) -> None:
     assert position == pytest.approx((1.10, 0.85, 0.87 + 0.05))
     world.apply(SceneState())
     assert world.piece_body("P1") is None
+
+
+def test_a_body_reusing_a_held_pieces_id_still_collides_with_the_gripper(world: CellWorld) -> None:
+    held = HeldPiece("1121", tuple(np.eye(4).flatten()))
+    world.apply(SceneState(held=held, gripper_opening=0.16))
+    old_id = world.held_body
+    world.apply(SceneState())  # released: the body is removed and its id becomes free
+    world.apply(SceneState(pieces=(("P1", "1122"),)))
+    body = world.piece_body("P1")
+    assert body == old_id  # PyBullet hands the id out again
+    # Drive the open gripper down onto the new piece: the fingers must touch it.
+    place = world.layout.position("P1").pose.position
+    from robot.skills.ik import ik_candidates, tool_down_pose
+
+    pose = tool_down_pose(np.array([place.x + 0.04, place.y, 0.87 + 0.10]), 0.0)
+    q = ik_candidates(world.model, pose, world.model.gripper_tcp(), current=world.configuration)[0]
+    world.set_configuration(q)
+    assert any(c.second == "piece@P1" for c in world.contacts())

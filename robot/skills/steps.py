@@ -1,0 +1,277 @@
+"""Task decomposition: each robot function kind becomes a sequence of skill steps.
+
+A `Reach` is the paper's pair "move to the approach pose" (planned, around the worker) and
+"approach" (a short straight move to the work pose); `Retreat` is the straight move back out.
+The other steps change the auxiliaries or the pieces. Before any motion the sequence is dry-run
+on the symbolic state (`check_preconditions`): gripper empty before a grasp, holding before a
+place, a free pallet to place on, a piece to grasp, the tool fitted.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+from robot.errors import LayoutError
+from robot.scene.layout import ContainerRole, Position, RobotTask, StationLayout, TaskKind
+
+
+class Tool(StrEnum):
+    """The end effector's auxiliaries."""
+
+    GRIPPER = "gripper"
+    SCREWDRIVER = "screwdriver"
+
+
+class Purpose(StrEnum):
+    """What a reach goes to."""
+
+    GRASP = "grasp"
+    PLACE = "place"
+    NUT = "nut"
+    BRACKET = "bracket"
+
+
+@dataclass(frozen=True, slots=True)
+class Reach:
+    """Planned move to the approach pose of `location` for `purpose`, then straight in."""
+
+    purpose: Purpose
+    location: str
+    workpiece: str
+
+    @property
+    def tool(self) -> Tool:
+        """Return the tool whose tool point goes to the target."""
+        return Tool.SCREWDRIVER if self.purpose is Purpose.NUT else Tool.GRIPPER
+
+
+@dataclass(frozen=True, slots=True)
+class Retreat:
+    """Straight back out by the reach's approach distance."""
+
+    location: str
+    purpose: Purpose
+
+
+@dataclass(frozen=True, slots=True)
+class Push:
+    """Straight stroke of the closed gripper against the pallet's locking bracket."""
+
+    location: str
+    workpiece: str
+
+
+@dataclass(frozen=True, slots=True)
+class Grasp:
+    """Close the gripper on the piece at `location` and hold it."""
+
+    location: str
+    workpiece: str
+
+
+@dataclass(frozen=True, slots=True)
+class Release:
+    """Open the gripper: the held piece stays at `location`."""
+
+    location: str
+
+
+@dataclass(frozen=True, slots=True)
+class Fasten:
+    """Run the screwdriver on the nut: tighten or loosen."""
+
+    location: str
+    tighten: bool
+
+
+Step = Reach | Retreat | Push | Grasp | Release | Fasten
+
+
+def describe(step: Step) -> str:
+    """Return a readable name of a step (used in progress events and results)."""
+    match step:
+        case Reach(purpose=purpose, location=location):
+            return f"reach {purpose.value} at {location}"
+        case Retreat(location=location):
+            return f"retreat from {location}"
+        case Push(location=location):
+            return f"push the bracket at {location}"
+        case Grasp(location=location):
+            return f"close gripper on the piece at {location}"
+        case Release(location=location):
+            return f"open gripper at {location}"
+        case Fasten(location=location, tighten=tighten):
+            return f"{'tighten' if tighten else 'loosen'} the nut at {location} (tool on)"
+
+
+@dataclass(frozen=True, slots=True)
+class SymbolicState:
+    """What the preconditions look at: pieces per location, the held piece, tight nuts, tools."""
+
+    pieces: dict[str, str] = field(default_factory=dict)  # location name → workpiece
+    held: str | None = None
+    tight: frozenset[str] = frozenset()
+    tools: frozenset[Tool] = frozenset({Tool.GRIPPER, Tool.SCREWDRIVER})
+
+
+class PreconditionFailed(Exception):  # noqa: N818 (a result reason, raised only inside this module)
+    """A step's precondition does not hold (internal: turned into a PRECONDITION_FAILED result)."""
+
+
+def decompose(task: RobotTask, layout: StationLayout, state: SymbolicState) -> tuple[Step, ...]:
+    """Return the skill steps of `task`; raise `PreconditionFailed` if the kind and places clash.
+
+    Unknown place names raise `LayoutError` (the request does not fit this station).
+    """
+    kind = task.kind
+    piece = task.workpiece
+    layout.workpiece(piece)  # unknown workpiece types are a mapping error: raise now
+    picking = layout.container(ContainerRole.PICKING).name
+    placing = layout.container(ContainerRole.PLACING).name
+    if kind is TaskKind.PICK_PLACE:
+        start = _name(layout, _required(task.start_location, task, "start_location"))
+        end = _name(layout, _required(task.end_location, task, "end_location"))
+        return (*_transfer(start, end, piece),)
+    location = _name(layout, _required(task.location, task, "location"))
+    if kind is TaskKind.PLACE:
+        return _place(location, piece)
+    pallet = _pallet(layout, location, task)
+    if kind is TaskKind.PICK:
+        return _transfer(picking, pallet, piece)
+    if kind is TaskKind.RELEASE:
+        return _transfer(pallet, placing, piece)
+    if kind is TaskKind.SCREW:
+        return _fasten(pallet, piece, tighten=True)
+    if kind is TaskKind.UNSCREW:
+        return _fasten(pallet, piece, tighten=False)
+    if kind is TaskKind.MOUNT:
+        steps: tuple[Step, ...] = ()
+        if pallet not in state.pieces:
+            steps += _transfer(picking, pallet, piece)
+        return steps + _push(layout, pallet, piece)
+    if kind is TaskKind.UNMOUNT:
+        steps = _fasten(pallet, piece, tighten=False) if pallet in state.tight else ()
+        return steps + _push(layout, pallet, piece) + _transfer(pallet, placing, piece)
+    raise PreconditionFailed(f"task kind {kind!r} is not supported")  # pragma: no cover
+
+
+def check_preconditions(
+    steps: tuple[Step, ...], layout: StationLayout, state: SymbolicState
+) -> SymbolicState:
+    """Dry-run `steps` from `state`; return the end state or raise `PreconditionFailed`."""
+    pieces = dict(state.pieces)
+    held = state.held
+    tight = set(state.tight)
+    supply = layout.container(ContainerRole.PICKING).name
+    sinks = {c.name for c in layout.containers}
+    for step in steps:
+        name = describe(step)
+        match step:
+            case Reach(purpose=Purpose.GRASP, location=location, workpiece=workpiece):
+                _need_tool(Tool.GRIPPER, state, name)
+                if held is not None:
+                    raise PreconditionFailed(f"{name}: the gripper already holds a {held}")
+                present = pieces.get(location)
+                if location == supply:
+                    pieces[location] = present = workpiece  # the picking box supplies any type
+                if present is None:
+                    raise PreconditionFailed(f"{name}: there is no piece at {location}")
+                if present != workpiece:
+                    raise PreconditionFailed(
+                        f"{name}: the piece at {location} is a {present}, not a {workpiece}"
+                    )
+            case Reach(purpose=Purpose.PLACE, location=location):
+                if held is None:
+                    raise PreconditionFailed(f"{name}: the gripper holds nothing to place")
+                if location not in sinks and location in pieces:
+                    raise PreconditionFailed(
+                        f"{name}: {location} is occupied by a {pieces[location]}"
+                    )
+            case Reach(purpose=Purpose.NUT, location=location) | Fasten(location=location):
+                _need_tool(Tool.SCREWDRIVER, state, name)
+                if location not in pieces:
+                    raise PreconditionFailed(f"{name}: no piece is mounted at {location}")
+                if isinstance(step, Fasten):
+                    tight.add(location) if step.tighten else tight.discard(location)
+            case Reach(purpose=Purpose.BRACKET, location=location) | Push(location=location):
+                _need_tool(Tool.GRIPPER, state, name)
+                if held is not None:
+                    raise PreconditionFailed(f"{name}: the gripper must be empty to push")
+                if location not in pieces:
+                    raise PreconditionFailed(f"{name}: no piece on the pallet at {location}")
+            case Grasp(location=location, workpiece=workpiece):
+                held = pieces.pop(location, None) or workpiece
+            case Release(location=location):
+                if held is None:
+                    raise PreconditionFailed(f"{name}: nothing to release")
+                if location not in sinks:
+                    pieces[location] = held
+                held = None
+            case Retreat():
+                pass
+    return SymbolicState(pieces=pieces, held=held, tight=frozenset(tight), tools=state.tools)
+
+
+def _transfer(start: str, end: str, piece: str) -> tuple[Step, ...]:
+    return (
+        Reach(Purpose.GRASP, start, piece),
+        Grasp(start, piece),
+        Retreat(start, Purpose.GRASP),
+        *_place(end, piece),
+    )
+
+
+def _place(location: str, piece: str) -> tuple[Step, ...]:
+    return (
+        Reach(Purpose.PLACE, location, piece),
+        Release(location),
+        Retreat(location, Purpose.PLACE),
+    )
+
+
+def _fasten(pallet: str, piece: str, *, tighten: bool) -> tuple[Step, ...]:
+    return (
+        Reach(Purpose.NUT, pallet, piece),
+        Fasten(pallet, tighten),
+        Retreat(pallet, Purpose.NUT),
+    )
+
+
+def _push(layout: StationLayout, pallet: str, piece: str) -> tuple[Step, ...]:
+    if layout.workpiece(piece).bracket_point is None:
+        return ()
+    return (
+        Reach(Purpose.BRACKET, pallet, piece),
+        Push(pallet, piece),
+        Retreat(pallet, Purpose.BRACKET),
+    )
+
+
+def _need_tool(tool: Tool, state: SymbolicState, name: str) -> None:
+    if tool not in state.tools:
+        raise PreconditionFailed(f"{name}: the {tool.value} is not fitted to the robot")
+
+
+def _required(value: str | None, task: RobotTask, attribute: str) -> str:
+    if value is None:
+        raise PreconditionFailed(
+            f"{task.kind.value} task {task.function!r} needs a {attribute}; the request has none"
+        )
+    return value
+
+
+def _name(layout: StationLayout, key: str) -> str:
+    return layout.place(key).name
+
+
+def _pallet(layout: StationLayout, location: str, task: RobotTask) -> str:
+    try:
+        place = layout.position(location)
+    except LayoutError:
+        raise PreconditionFailed(
+            f"{task.kind.value} task {task.function!r} works on a pallet position, "
+            f"but {location!r} is a box"
+        ) from None
+    assert isinstance(place, Position)
+    return place.name
