@@ -62,14 +62,14 @@ class ContainerRole(StrEnum):
 
 
 class TaskKind(StrEnum):
-    """The robot function kinds the skill layer knows."""
+    """The robot function kinds the skill layer knows (see docs/robot.md for the sequences)."""
 
-    PICK = "pick"  # take a piece from a location and keep holding it
-    PLACE = "place"  # put the held piece on a location
-    PICK_PLACE = "pick_place"  # move a piece from a start to an end location
-    RELEASE = "release"  # take a worked piece off a pallet into the placing box
-    MOUNT = "mount"  # put a raw piece on a pallet and lock it (bracket, screw)
-    UNMOUNT = "unmount"  # unlock a piece (unscrew, bracket) and take it to the placing box
+    PICK = "pick"  # a raw piece from the picking box onto the pallet at `location`
+    RELEASE = "release"  # the worked piece on the pallet at `location` into the placing box
+    PICK_PLACE = "pick_place"  # a piece from `start_location` to `end_location`
+    PLACE = "place"  # the piece the gripper holds onto `location` (e.g. after a stop)
+    MOUNT = "mount"  # put a raw piece on the pallet (if it has none) and lock the bracket
+    UNMOUNT = "unmount"  # loosen the nut if tight, unlock the bracket, piece to the placing box
     SCREW = "screw"  # tighten the pallet's nut
     UNSCREW = "unscrew"  # loosen the pallet's nut
 
