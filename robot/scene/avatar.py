@@ -179,10 +179,10 @@ def avatar_motion_for(
     The worker walks the lane at its walking speed; whatever time the task's duration leaves
     after walking is split evenly into reaching and working at each location.
     """
-    geometry = geometry or AvatarGeometry()
-    lane = layout.worker_lane
     if not task.locations:
         raise LayoutError(f"human task {task.function!r} names no location to work at")
+    geometry = geometry or AvatarGeometry()
+    lane = layout.worker_lane
     targets = [_work_point(layout.place(name)) for name in task.locations]
     current = start or AvatarPose(x=min(max(targets[0].x, lane.x_min), lane.x_max), y=lane.y)
     walk_time = 0.0
