@@ -21,7 +21,7 @@ from robot.scene.world import CellWorld
 
 
 def _hand(world: CellWorld, arm_link: int) -> tuple[float, float, float]:
-    """Return the fingertip end of an arm capsule (its link frame z points from hand to shoulder)."""
+    """Return the fingertip end of an arm capsule (its frame z points from hand to shoulder)."""
     assert world.avatar is not None
     state = pb.getLinkState(
         world.avatar.body, arm_link, computeForwardKinematics=True, physicsClientId=world.sim.client
