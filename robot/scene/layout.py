@@ -69,9 +69,10 @@ class TaskKind(StrEnum):
     PICK_PLACE = "pick_place"  # a piece from `start_location` to `end_location`
     PLACE = "place"  # the piece the gripper holds onto `location` (e.g. after a stop)
     MOUNT = "mount"  # put a raw piece on the pallet (if it has none) and lock the bracket
-    UNMOUNT = "unmount"  # loosen the nut if tight, unlock the bracket, piece to the placing box
+    UNMOUNT = "unmount"  # loosen the nut if still tight, then unlock the bracket
     SCREW = "screw"  # tighten the pallet's nut
     UNSCREW = "unscrew"  # loosen the pallet's nut
+    STABILIZE = "stabilize"  # hold the piece still on the pallet (while the worker inspects it)
 
 
 @dataclass(frozen=True, slots=True)
@@ -171,9 +172,10 @@ class Workpiece:
 class RobotTask:
     """A robot function to execute: what kind, where, on which workpiece type.
 
-    `location` is the single location of pick, place, screw, unscrew, mount, unmount and release;
-    `start_location` and `end_location` are those of a pick-place. Locations are names or labels
-    of positions or containers of the layout.
+    `location` is the single location of every kind but pick-place, whose locations are
+    `start_location` and `end_location`. Locations are names or labels of positions or containers
+    of the layout. `hold_s` is how long a stabilize task holds the piece (seconds; the executor's
+    default when None).
     """
 
     function: str
@@ -182,6 +184,7 @@ class RobotTask:
     location: str | None = None
     start_location: str | None = None
     end_location: str | None = None
+    hold_s: float | None = None
     iri: str = ""
 
 

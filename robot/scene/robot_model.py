@@ -75,6 +75,11 @@ class GripperSpec:
         """Return the z (flange frame, metres) where the fingers leave the palm."""
         return self.palm_offset + self.palm_size[2]
 
+    @property
+    def tip_below_tcp(self) -> float:
+        """Return how far (m) the fingertips reach beyond the grasp point."""
+        return self.finger_top + self.finger_size[2] - self.tcp_depth
+
 
 @dataclass(frozen=True, slots=True)
 class ScrewdriverSpec:

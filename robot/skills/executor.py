@@ -43,6 +43,7 @@ from robot.skills.results import (
 from robot.skills.steps import (
     Fasten,
     Grasp,
+    Hold,
     PreconditionFailed,
     Purpose,
     Push,
@@ -50,6 +51,7 @@ from robot.skills.steps import (
     Release,
     Retreat,
     Step,
+    Stroke,
     SymbolicState,
     Tool,
     check_preconditions,
@@ -65,6 +67,7 @@ from robot.skills.targets import (
     held_piece_for,
     nut_targets,
     place_targets,
+    seat_targets,
 )
 from robot.ssm import SSMParameters
 from robot.timing.parametrize import TimingSettings, time_parametrize
@@ -93,6 +96,9 @@ class ExecutorSettings:
     tool_approach_m: float = 0.10  # straight approach above a nut or a bracket
     straight_speed_mps: float = 0.25  # tool-point speed cap on straight moves
     prediction_horizon_s: float = 1.0  # the planner's worker prediction looks this far ahead
+    hold_s: float = 5.0  # how long a stabilize task holds when the task does not say
+    seat_press_m: float = 0.01  # press stroke seating a piece (pallet types without a bracket)
+    unseat_lift_m: float = 0.02  # lift that frees a piece from its seat (no bracket)
     use_worker_process: bool = True  # plan in a crash-isolated process
 
 
@@ -321,12 +327,12 @@ class RobotExecutor:
             case Retreat():
                 self._retreat(step, telemetry)
             case Push():
-                stroke = bracket_stroke(
-                    self.layout, step.location, self.layout.workpiece(step.workpiece)
-                )
-                self._straight(describe(step), stroke, self.model.gripper_tcp(), [], telemetry)
+                self._push(step, telemetry)
             case Grasp():
                 self._grasp(step, telemetry)
+            case Hold():
+                seconds = step.seconds if step.seconds is not None else self.settings.hold_s
+                self._dwell(describe(step), seconds, telemetry)
             case Release():
                 self._release(step, telemetry)
             case Fasten():
@@ -365,6 +371,13 @@ class RobotExecutor:
             targets = nut_targets(layout, place.name, piece)
             tool_link = self.world.link_index["tool0"]
             allow = [(self.world.robot, tool_link, self.world.support_body(place.name), -1)]
+            approach = np.array([0.0, 0.0, self.settings.tool_approach_m])
+        elif step.purpose is Purpose.SEAT:
+            gap = self.settings.seat_press_m
+            targets = seat_targets(layout, place.name, piece, self.model.gripper, gap=gap)
+            body = self.world.piece_body(place.name)
+            if body is not None:
+                allow = self.world.gripper_pairs(body)
             approach = np.array([0.0, 0.0, self.settings.tool_approach_m])
         else:
             found = bracket_targets(layout, place.name, piece)
@@ -622,6 +635,23 @@ class RobotExecutor:
             telemetry,
         )
         self._apply(self.world.state.holding(self.world.state.held, opening=opening))
+
+    def _push(self, step: Push, telemetry: _Telemetry) -> None:
+        place = self.layout.place(step.location)
+        allow: Pairs = []
+        if step.stroke is Stroke.BRACKET:
+            stroke = bracket_stroke(self.layout, place.name, self.layout.workpiece(step.workpiece))
+        elif step.stroke is Stroke.PRESS:
+            stroke = np.array([0.0, 0.0, -self.settings.seat_press_m])
+            body = self.world.piece_body(place.name)
+            if body is not None:
+                allow = self.world.gripper_pairs(body)
+        else:
+            lift = self.settings.unseat_lift_m
+            stroke = np.array([0.0, 0.0, lift if step.stroke is Stroke.LIFT else -lift])
+            if self.world.held_body is not None:
+                allow = [(self.world.held_body, -1, self.world.support_body(place.name), -1)]
+        self._straight(describe(step), stroke, self.model.gripper_tcp(), allow, telemetry)
 
     def _grasp(self, step: Grasp, telemetry: _Telemetry) -> None:
         name = describe(step)

@@ -30,6 +30,16 @@ class Purpose(StrEnum):
     PLACE = "place"
     NUT = "nut"
     BRACKET = "bracket"
+    SEAT = "seat"  # the closed gripper just above the piece's top, to press it into its seat
+
+
+class Stroke(StrEnum):
+    """What a straight push does."""
+
+    BRACKET = "bracket"  # the closed gripper pushes the locking bracket
+    PRESS = "press"  # the closed gripper presses the piece into its seat
+    LIFT = "lift"  # the held piece is lifted off its seat
+    LOWER = "lower"  # and set back down
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,10 +66,11 @@ class Retreat:
 
 @dataclass(frozen=True, slots=True)
 class Push:
-    """Straight stroke of the closed gripper against the pallet's locking bracket."""
+    """A short straight stroke at the pallet (see `Stroke`)."""
 
     location: str
     workpiece: str
+    stroke: Stroke = Stroke.BRACKET
 
 
 @dataclass(frozen=True, slots=True)
@@ -78,6 +89,14 @@ class Release:
 
 
 @dataclass(frozen=True, slots=True)
+class Hold:
+    """Keep the gripper closed on the piece at `location` for `seconds` (it stays in place)."""
+
+    location: str
+    seconds: float | None  # None: the executor's default
+
+
+@dataclass(frozen=True, slots=True)
 class Fasten:
     """Run the screwdriver on the nut: tighten or loosen."""
 
@@ -85,7 +104,7 @@ class Fasten:
     tighten: bool
 
 
-Step = Reach | Retreat | Push | Grasp | Release | Fasten
+Step = Reach | Retreat | Push | Grasp | Hold | Release | Fasten
 
 
 def describe(step: Step) -> str:
@@ -95,12 +114,19 @@ def describe(step: Step) -> str:
             return f"reach {purpose.value} at {location}"
         case Retreat(location=location):
             return f"retreat from {location}"
-        case Push(location=location):
-            return f"push the bracket at {location}"
+        case Push(location=location, stroke=stroke):
+            return {
+                Stroke.BRACKET: f"push the bracket at {location}",
+                Stroke.PRESS: f"press the piece into its seat at {location}",
+                Stroke.LIFT: f"lift the piece off its seat at {location}",
+                Stroke.LOWER: f"set the piece down loose at {location}",
+            }[stroke]
         case Grasp(location=location):
             return f"close gripper on the piece at {location}"
         case Release(location=location):
             return f"open gripper at {location}"
+        case Hold(location=location):
+            return f"hold the piece at {location}"
         case Fasten(location=location, tighten=tighten):
             return f"{'tighten' if tighten else 'loosen'} the nut at {location} (tool on)"
 
@@ -145,14 +171,23 @@ def decompose(task: RobotTask, layout: StationLayout, state: SymbolicState) -> t
         return _fasten(pallet, piece, tighten=True)
     if kind is TaskKind.UNSCREW:
         return _fasten(pallet, piece, tighten=False)
+    has_bracket = layout.workpiece(piece).bracket_point is not None
     if kind is TaskKind.MOUNT:
         steps: tuple[Step, ...] = ()
         if pallet not in state.pieces:
             steps += _transfer(picking, pallet, piece)
-        return steps + _push(layout, pallet, piece)
+        return steps + (_push(pallet, piece) if has_bracket else _press(pallet, piece))
     if kind is TaskKind.UNMOUNT:
         steps = _fasten(pallet, piece, tighten=False) if pallet in state.tight else ()
-        return steps + _push(layout, pallet, piece) + _transfer(pallet, placing, piece)
+        return steps + (_push(pallet, piece) if has_bracket else _unseat(pallet, piece))
+    if kind is TaskKind.STABILIZE:
+        return (
+            Reach(Purpose.GRASP, pallet, piece),
+            Grasp(pallet, piece),
+            Hold(pallet, task.hold_s),
+            Release(pallet),
+            Retreat(pallet, Purpose.PLACE),
+        )
     raise PreconditionFailed(f"task kind {kind!r} is not supported")  # pragma: no cover
 
 
@@ -194,7 +229,13 @@ def check_preconditions(
                     raise PreconditionFailed(f"{name}: no piece is mounted at {location}")
                 if isinstance(step, Fasten):
                     tight.add(location) if step.tighten else tight.discard(location)
-            case Reach(purpose=Purpose.BRACKET, location=location) | Push(location=location):
+            case Push(stroke=Stroke.LIFT | Stroke.LOWER):
+                if held is None:
+                    raise PreconditionFailed(f"{name}: the gripper holds no piece")
+            case (
+                Reach(purpose=Purpose.BRACKET | Purpose.SEAT, location=location)
+                | Push(location=location)
+            ):
                 _need_tool(Tool.GRIPPER, state, name)
                 if held is not None:
                     raise PreconditionFailed(f"{name}: the gripper must be empty to push")
@@ -208,7 +249,7 @@ def check_preconditions(
                 if location not in sinks:
                     pieces[location] = held
                 held = None
-            case Retreat():
+            case Retreat() | Hold():
                 pass
     return SymbolicState(pieces=pieces, held=held, tight=frozenset(tight), tools=state.tools)
 
@@ -238,13 +279,32 @@ def _fasten(pallet: str, piece: str, *, tighten: bool) -> tuple[Step, ...]:
     )
 
 
-def _push(layout: StationLayout, pallet: str, piece: str) -> tuple[Step, ...]:
-    if layout.workpiece(piece).bracket_point is None:
-        return ()
+def _push(pallet: str, piece: str) -> tuple[Step, ...]:
     return (
         Reach(Purpose.BRACKET, pallet, piece),
-        Push(pallet, piece),
+        Push(pallet, piece, Stroke.BRACKET),
         Retreat(pallet, Purpose.BRACKET),
+    )
+
+
+def _press(pallet: str, piece: str) -> tuple[Step, ...]:
+    """Seat the piece (for pallet types without a bracket): press its top with closed jaws."""
+    return (
+        Reach(Purpose.SEAT, pallet, piece),
+        Push(pallet, piece, Stroke.PRESS),
+        Retreat(pallet, Purpose.SEAT),
+    )
+
+
+def _unseat(pallet: str, piece: str) -> tuple[Step, ...]:
+    """Free the piece (no bracket): grasp it, lift it off its seat, set it down loose."""
+    return (
+        Reach(Purpose.GRASP, pallet, piece),
+        Grasp(pallet, piece),
+        Push(pallet, piece, Stroke.LIFT),
+        Push(pallet, piece, Stroke.LOWER),
+        Release(pallet),
+        Retreat(pallet, Purpose.PLACE),
     )
 
 

@@ -96,6 +96,19 @@ def bracket_targets(
     ]
 
 
+def seat_targets(
+    layout: StationLayout, location: str, workpiece: Workpiece, gripper: GripperSpec, *, gap: float
+) -> list[ToolTarget]:
+    """Return closed-gripper poses with the fingertips `gap` (m) above the piece's top."""
+    place = layout.place(location)
+    surface = support_point(place)
+    z = surface.z + workpiece.shape.size.z + gripper.tip_below_tcp + gap
+    point = np.array([surface.x, surface.y, z])
+    return [
+        ToolTarget(tool_down_pose(point, place.pose.yaw + turn), 0.0) for turn in _QUARTER_TURNS
+    ]
+
+
 def bracket_stroke(layout: StationLayout, location: str, workpiece: Workpiece) -> FloatArray:
     """Return the bracket push stroke (3,) in the cell frame (zero if the type has none)."""
     if workpiece.bracket_push is None:

@@ -6,6 +6,7 @@ package hard-codes no coordinate, so tests build the layout here.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 
 import pytest
@@ -91,6 +92,29 @@ def case_study_layout() -> StationLayout:
         worker_lane=WorkerLane(y=1.5, x_min=0.0, x_max=3.0),
         name="lus_cell",
     )
+
+
+#: lus_cell.owl's variant: no locking bracket, and each pallet type's nut where the ontology puts
+#: it (its `nut_*` fixtures' offsets from the pallet base centre).
+KB_NUTS = {"0218": (0.15, 0.0, 0.15), "1121": (0.0, 0.15, 0.15), "1122": (-0.15, 0.10, 0.15)}
+
+
+def knowledge_base_layout() -> StationLayout:
+    """Return the case study as lus_cell.owl describes it (no bracket, per-type nuts)."""
+    base = case_study_layout()
+    pieces = tuple(
+        dataclasses.replace(
+            w, screw_point=Vector3(*KB_NUTS[w.name]), bracket_point=None, bracket_push=None
+        )
+        for w in base.workpieces
+    )
+    return dataclasses.replace(base, workpieces=pieces, name="lus_cell_kb")
+
+
+@pytest.fixture(scope="session")
+def kb_layout() -> StationLayout:
+    """Return the knowledge base's variant of the case-study layout."""
+    return knowledge_base_layout()
 
 
 @pytest.fixture(scope="session")

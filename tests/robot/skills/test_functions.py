@@ -11,7 +11,8 @@ from collections.abc import Callable
 
 import pytest
 
-from robot.scene.layout import RobotTask, TaskKind
+from robot.motion.worker import PlanningWorker
+from robot.scene.layout import RobotTask, StationLayout, TaskKind
 from robot.skills.executor import RobotExecutor
 from robot.skills.results import ProgressKind, ResultCode, RobotTaskResult
 
@@ -97,28 +98,38 @@ def test_mount_places_a_raw_piece_and_locks_the_bracket(make_executor: Make, pos
     assert names[-2:] == [f"push the bracket at {position}", f"retreat from {position}"]
 
 
-@pytest.mark.slow  # the longest function: about 20 s simulated, 5 s of wall time
 @pytest.mark.parametrize("position", POSITIONS)
-def test_unmount_loosens_unlocks_and_removes_the_piece(make_executor: Make, position: str) -> None:
+def test_unmount_loosens_and_unlocks_the_piece(make_executor: Make, position: str) -> None:
     executor = make_executor(pieces=[(position, "1121")], tight=[position])
     events: list[ProgressKind] = []
     task = RobotTask(f"unmount_{position}", TaskKind.UNMOUNT, "1121", location=position)
     result = executor.execute(task, progress=lambda e: events.append(e.kind))
     _check_success(result, executor)
-    assert executor.scene.piece_at(position) is None
+    assert executor.scene.piece_at(position) == "1121"  # unlocked, left for the release
     assert position not in executor.symbolic_state.tight
     names = [s.name for s in result.skills]
-    # The paper's sequence: approach the nut, unscrew (tool on), push the bracket, grasp, box.
+    # The paper's sequence up to the grasp: approach the nut, unscrew (tool on), push the bracket.
     order = [
         f"approach nut at {position}",
         f"loosen the nut at {position} (tool on)",
         f"push the bracket at {position}",
-        f"close gripper on the piece at {position}",
-        "open gripper at placing_box",
     ]
     assert [names.index(n) for n in order] == sorted(names.index(n) for n in order)
     assert events[0] is ProgressKind.TASK_STARTED and events[-1] is ProgressKind.TASK_FINISHED
     assert ProgressKind.PATH_PLANNED in events
+
+
+@pytest.mark.parametrize("position", POSITIONS)
+def test_stabilize_holds_the_piece_in_place(make_executor: Make, position: str) -> None:
+    executor = make_executor(pieces=[(position, "1122")])
+    task = RobotTask(
+        f"stabilize_{position}", TaskKind.STABILIZE, "1122", location=position, hold_s=3.0
+    )
+    result = executor.execute(task)
+    _check_success(result, executor)
+    hold = next(s for s in result.skills if s.name == f"hold the piece at {position}")
+    assert hold.duration_s >= 3.0 - 1e-9
+    assert executor.scene.piece_at(position) == "1122"
 
 
 @pytest.mark.parametrize("position", POSITIONS)
@@ -142,3 +153,36 @@ def test_unscrew_loosens_the_nut(make_executor: Make, position: str) -> None:
     _check_success(result, executor)
     assert position not in executor.symbolic_state.tight
     assert executor.scene.piece_at(position) == "1122"
+
+
+@pytest.mark.parametrize("position", POSITIONS)
+def test_without_a_bracket_mount_presses_the_piece_into_its_seat(
+    kb_layout: StationLayout, planning_worker: PlanningWorker, position: str
+) -> None:
+    with RobotExecutor(kb_layout, planner=planning_worker, pieces=[(position, "0218")]) as executor:
+        result = executor.execute(
+            RobotTask(f"mount_{position}", TaskKind.MOUNT, "0218", location=position)
+        )
+        _check_success(result, executor)
+        names = [s.name for s in result.skills]
+        assert f"press the piece into its seat at {position}" in names
+        assert executor.scene.piece_at(position) == "0218"
+
+
+@pytest.mark.parametrize("position", POSITIONS)
+def test_without_a_bracket_unmount_lifts_the_piece_off_its_seat(
+    kb_layout: StationLayout, planning_worker: PlanningWorker, position: str
+) -> None:
+    pieces = [(position, "1121")]
+    with RobotExecutor(
+        kb_layout, planner=planning_worker, pieces=pieces, tight=[position]
+    ) as executor:
+        result = executor.execute(
+            RobotTask(f"unmount_{position}", TaskKind.UNMOUNT, "1121", location=position)
+        )
+        _check_success(result, executor)
+        names = [s.name for s in result.skills]
+        assert names.index(f"loosen the nut at {position} (tool on)") < names.index(
+            f"lift the piece off its seat at {position}"
+        )
+        assert executor.scene.piece_at(position) == "1121"

@@ -8,12 +8,14 @@ from robot.scene.layout import RobotTask, StationLayout, TaskKind
 from robot.skills.steps import (
     Fasten,
     Grasp,
+    Hold,
     PreconditionFailed,
     Purpose,
     Push,
     Reach,
     Release,
     Retreat,
+    Stroke,
     SymbolicState,
     Tool,
     check_preconditions,
@@ -43,14 +45,12 @@ def test_pick_is_box_to_pallet_and_release_is_pallet_to_box(layout: StationLayou
     assert release[3] == Reach(Purpose.PLACE, "placing_box", "1121")
 
 
-def test_unmount_is_the_papers_sequence_and_mount_its_inverse(layout: StationLayout) -> None:
+def test_unmount_unlocks_and_mount_locks(layout: StationLayout) -> None:
     state = SymbolicState(pieces={"P2": "1121"}, tight=frozenset({"P2"}))
     unmount = decompose(RobotTask("f", TaskKind.UNMOUNT, "1121", location="P2"), layout, state)
     assert [type(s).__name__ for s in unmount] == [
         "Reach", "Fasten", "Retreat",  # approach the nut, unscrew (tool on)
         "Reach", "Push", "Retreat",  # push the locking bracket
-        "Reach", "Grasp", "Retreat",  # move to grasp, close the gripper
-        "Reach", "Release", "Retreat",  # move to the unloading box, open the gripper
     ]  # fmt: skip
     assert unmount[1] == Fasten("P2", tighten=False)
     # A loose nut is not loosened again.
@@ -71,6 +71,38 @@ def test_unmount_is_the_papers_sequence_and_mount_its_inverse(layout: StationLay
         SymbolicState(pieces={"P2": "1121"}),
     )
     assert already[0] == Reach(Purpose.BRACKET, "P2", "1121")
+
+
+def test_the_case_study_process_chains_without_a_failed_precondition(layout: StationLayout) -> None:
+    # lus_cell.owl orders a pallet's robot functions: unscrew, unmount, release, pick, mount,
+    # screw, stabilize (the worker places and finishes the pallet around them).
+    state = SymbolicState(pieces={"P1": "1122"}, tight=frozenset({"P1"}))
+    for kind in (
+        TaskKind.UNSCREW,
+        TaskKind.UNMOUNT,
+        TaskKind.RELEASE,
+        TaskKind.PICK,
+        TaskKind.MOUNT,
+        TaskKind.SCREW,
+        TaskKind.STABILIZE,
+    ):
+        steps = decompose(RobotTask(kind.value, kind, "1122", location="P1"), layout, state)
+        state = check_preconditions(steps, layout, state)
+    assert state.pieces == {"P1": "1122"} and state.tight == {"P1"} and state.held is None
+
+
+def test_stabilize_grasps_holds_and_lets_go_in_place(layout: StationLayout) -> None:
+    task = RobotTask("f", TaskKind.STABILIZE, "1122", location="P2", hold_s=4.0)
+    steps = decompose(task, layout, SymbolicState(pieces={"P2": "1122"}))
+    assert steps == (
+        Reach(Purpose.GRASP, "P2", "1122"),
+        Grasp("P2", "1122"),
+        Hold("P2", 4.0),
+        Release("P2"),
+        Retreat("P2", Purpose.PLACE),
+    )
+    end = check_preconditions(steps, layout, SymbolicState(pieces={"P2": "1122"}))
+    assert end.pieces == {"P2": "1122"}
 
 
 def test_screw_and_unscrew_use_the_screwdriver(layout: StationLayout) -> None:
@@ -115,12 +147,14 @@ def test_the_picking_box_supplies_any_type_and_boxes_accept_any_number(
     assert end.held is None and "picking_box" not in end.pieces
 
 
-def test_a_type_without_a_bracket_skips_the_push(layout: StationLayout) -> None:
-    import dataclasses
-
-    plain = dataclasses.replace(layout.workpieces[0], bracket_point=None, bracket_push=None)
-    variant = dataclasses.replace(layout, workpieces=(plain, *layout.workpieces[1:]))
-    steps = decompose(
-        RobotTask("f", TaskKind.MOUNT, plain.name, location="P1"), variant, SymbolicState()
+def test_without_a_bracket_mount_presses_and_unmount_lifts(kb_layout: StationLayout) -> None:
+    state = SymbolicState(pieces={"P1": "0218"})
+    mount = decompose(RobotTask("f", TaskKind.MOUNT, "0218", location="P1"), kb_layout, state)
+    assert mount == (
+        Reach(Purpose.SEAT, "P1", "0218"),
+        Push("P1", "0218", Stroke.PRESS),
+        Retreat("P1", Purpose.SEAT),
     )
-    assert not any(isinstance(s, Push) for s in steps)
+    unmount = decompose(RobotTask("f", TaskKind.UNMOUNT, "0218", location="P1"), kb_layout, state)
+    assert [s.stroke for s in unmount if isinstance(s, Push)] == [Stroke.LIFT, Stroke.LOWER]
+    assert check_preconditions(unmount, kb_layout, state).pieces == {"P1": "0218"}
