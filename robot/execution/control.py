@@ -73,6 +73,7 @@ class ExecutionReport:
     final_configuration: FloatArray
     tcp_path: FloatArray = field(default_factory=lambda: np.empty((0, 3)))
     max_tick_s: float = 0.0  # the longest tick's compute (CPU) time
+    mean_tick_s: float = 0.0  # the mean tick compute (CPU) time
 
     @property
     def end_time_s(self) -> float:
@@ -121,7 +122,7 @@ class ControlLoop:
         t = start_time_s
         tau = 0.0
         ticks = overruns = stops = worker_contacts = 0
-        stopped_time = override_sum = max_tick = 0.0
+        stopped_time = override_sum = max_tick = tick_sum = 0.0
         min_separation = math.inf
         previous_override = self._last_override
         overran = False
@@ -171,6 +172,7 @@ class ControlLoop:
                 break
             elapsed = time.thread_time() - tick_started
             max_tick = max(max_tick, elapsed)
+            tick_sum += elapsed
             overran = elapsed > settings.tick_budget_s
             if overran:
                 overruns += 1
@@ -195,4 +197,5 @@ class ControlLoop:
             final_configuration=world.configuration,
             tcp_path=np.vstack(tcp),
             max_tick_s=max_tick,
+            mean_tick_s=tick_sum / ticks if ticks else 0.0,
         )

@@ -251,12 +251,17 @@ def _create_avatar(sim: Simulation, geometry: AvatarGeometry) -> int:
             collisionFramePosition=[0.0, 0.0, z],
             physicsClientId=client,
         )
-        visual = pb.createVisualShape(
-            pb.GEOM_CAPSULE,
-            radius=radius,
-            length=length,
-            rgbaColor=rgba,
-            visualFramePosition=[0.0, 0.0, z],
+        # Drawn as a cylinder with two spheres: TinyRenderer tessellates capsules very coarsely.
+        visual = pb.createVisualShapeArray(
+            shapeTypes=[pb.GEOM_CYLINDER, pb.GEOM_SPHERE, pb.GEOM_SPHERE],
+            radii=[radius, radius, radius],
+            lengths=[length, 0.0, 0.0],
+            rgbaColors=[rgba, rgba, rgba],
+            visualFramePositions=[
+                [0.0, 0.0, z],
+                [0.0, 0.0, z - length / 2],
+                [0.0, 0.0, z + length / 2],
+            ],
             physicsClientId=client,
         )
         return collision, visual
