@@ -1,16 +1,23 @@
 """The speed-and-separation monitoring API the robot layer uses, in one place.
 
-The law, the sensor and the monitor belong to `robot.safety` (written separately). This module is
-the thin adapter the rest of `robot` imports, so that the planner's human-aware cost and the
-500 Hz controller use one implementation with one parameter set. Until `robot.safety` is merged it
-holds a provisional implementation of exactly the API we call:
+The law, the sensor and the monitor belong to `robot.safety` (written separately, branch `ssm`).
+This module is the thin adapter the rest of `robot` imports, so that the planner's human-aware
+cost and the 500 Hz controller use one implementation with one parameter set. Until
+`robot.safety` is merged it holds a provisional implementation with exactly the signatures of
+`robot.safety` that we call:
 
-- `SSMParameters()` (defaults C 0.15 m, a_s 2.5 m/s², T_r 0.15 s, v_h 1.6 m/s),
-- `speed_override(separation_m, approach_speed_mps, params) -> float` (Eqs. 5–6),
-- `SeparationSensor(client, robot_body, robot_links, human_body).measure(joint_velocities)`,
-- `SpeedMonitor(params).update(now_s, measurement | None) -> float` and `.report_overrun(now_s)`.
+- `SSMParameters()` (C 0.15 m, a_s 2.5 m/s², T_r 0.15 s, v_h 1.6 m/s, stale 0.05 s, ramp 2 /s),
+- `speed_override(separation_m, approach_speed_mps, params, *, robot_point_speed_mps=None)`,
+- `SeparationMeasurement(distance_m, approach_speed_mps, robot_point, human_point, robot_link,
+  human_part, time_s, robot_point_speed_mps=None)`,
+- `SeparationSensor(client_id, robot_body, robot_links, human_body, *, max_range_m, params,
+  set_robot_state).measure(joint_positions, joint_velocities, time_s) -> measurement | None`,
+- `SpeedMonitor(params).update(now_s, measurement | measurements | None) -> float`,
+  `.report_overrun(now_s)`.
 
-When `robot.safety` lands, replace the body of this module by imports from it.
+When `robot.safety` lands, replace the body of this module by
+`from robot.safety import SSMParameters, SeparationMeasurement, SeparationSensor, SpeedMonitor,
+speed_override` (the provisional law ignores `robot_point_speed_mps`; robot.safety uses it).
 """
 
 from __future__ import annotations
@@ -18,13 +25,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
-import numpy as np
 import pybullet as pb
-from numpy.typing import NDArray
 
-FloatArray = NDArray[np.float64]
 Point = tuple[float, float, float]
+
+_FAR_RANGE_M = 1.0e4
+_IDENTITY = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -59,8 +67,15 @@ def max_relative_speed(separation_m: float, params: SSMParameters) -> float:
     return 2.0 * a_s * excess / (math.sqrt(max(radicand, 0.0)) + a_s * t_r + v_h)
 
 
-def speed_override(separation_m: float, approach_speed_mps: float, params: SSMParameters) -> float:
+def speed_override(
+    separation_m: float,
+    approach_speed_mps: float,
+    params: SSMParameters,
+    *,
+    robot_point_speed_mps: float | None = None,
+) -> float:
     """Return s = min(v_max / v_rh, 1) in [0, 1] (Eq. 5); S ≤ C or any NaN gives 0."""
+    del robot_point_speed_mps  # the provisional law is the paper's head-on form
     if not (math.isfinite(separation_m) and math.isfinite(approach_speed_mps)):
         return 0.0
     if separation_m <= params.intrusion_distance_m:
@@ -73,7 +88,7 @@ def speed_override(separation_m: float, approach_speed_mps: float, params: SSMPa
 
 @dataclass(frozen=True)
 class SeparationMeasurement:
-    """Shortest robot–worker distance (m) and how fast the robot's witness point closes it (m/s)."""
+    """Shortest robot–worker distance (m) and how fast the robot's witness point closes it."""
 
     distance_m: float
     approach_speed_mps: float
@@ -86,91 +101,122 @@ class SeparationMeasurement:
 
 
 class SeparationSensor:
-    """Closest points between the robot's link geometry and the worker's capsules, plus Jacobian."""
+    """Closest points between the robot's link geometry and the worker's capsules, with Jacobian."""
 
     def __init__(
         self,
-        client: int,
+        client_id: int,
         robot_body: int,
         robot_links: Sequence[int],
         human_body: int,
         *,
-        max_distance_m: float = 10.0,
+        max_range_m: float = 3.0,
+        params: SSMParameters | None = None,
+        set_robot_state: bool = True,
     ) -> None:
-        self._client = client
+        self._client = client_id
         self._robot = robot_body
-        self._links = set(robot_links)
+        self._links = frozenset(robot_links)
         self._human = human_body
-        self._max_distance = max_distance_m
+        self._range = max_range_m
+        self._params = params or SSMParameters()
+        self._set_state = set_robot_state
         self._movable = [
             i
-            for i in range(pb.getNumJoints(robot_body, physicsClientId=client))
-            if pb.getJointInfo(robot_body, i, physicsClientId=client)[2] != pb.JOINT_FIXED
+            for i in range(pb.getNumJoints(robot_body, physicsClientId=client_id))
+            if pb.getJointInfo(robot_body, i, physicsClientId=client_id)[2] != pb.JOINT_FIXED
         ]
 
     def measure(
-        self, joint_velocities: Sequence[float], *, now_s: float = 0.0
-    ) -> SeparationMeasurement:
-        """Return the separation for the current robot state and nominal joint velocities.
+        self, joint_positions: Sequence[float], joint_velocities: Sequence[float], time_s: float
+    ) -> SeparationMeasurement | None:
+        """Return the pair that limits the speed most, or None if the worker cannot be measured."""
+        q = [float(v) for v in joint_positions]
+        dq = [float(v) for v in joint_velocities]
+        if not all(math.isfinite(v) for v in (*q, *dq)):
+            return None
+        if self._set_state:
+            pb.resetJointStatesMultiDof(
+                self._robot,
+                self._movable,
+                targetValues=[[v] for v in q],
+                targetVelocities=[[v] for v in dq],
+                physicsClientId=self._client,
+            )
+        rows = self._closest(self._range) or self._closest(_FAR_RANGE_M)
+        moving = sorted({int(r[3]) for r in rows if int(r[3]) >= 0})
+        twists: dict[int, tuple[Any, ...]] = {}
+        if self._set_state and moving:
+            # One batched call: valid because the nominal joint velocities were just set.
+            states = pb.getLinkStates(
+                self._robot,
+                moving,
+                computeLinkVelocity=1,
+                computeForwardKinematics=1,
+                physicsClientId=self._client,
+            )
+            twists = dict(zip(moving, states, strict=True))
+        best: SeparationMeasurement | None = None
+        lowest = math.inf
+        for row in sorted(rows, key=lambda r: float(r[8])):
+            link = int(row[3])
+            if link < 0:
+                velocity = (0.0, 0.0, 0.0)
+            elif twists:
+                velocity = _twist_velocity(twists[link], row[5])
+            else:
+                velocity = self._point_velocity(link, row[5], q, dq)
+            normal = row[7]  # from the worker (B) toward the robot (A)
+            approach = -sum(v * n for v, n in zip(velocity, normal, strict=True))
+            speed = math.sqrt(sum(v * v for v in velocity))
+            s = speed_override(float(row[8]), approach, self._params)
+            if s < lowest:
+                lowest = s
+                best = SeparationMeasurement(
+                    float(row[8]), approach, row[5], row[6], link, int(row[4]), time_s, speed
+                )
+                if s <= 0.0:
+                    break
+        return best
 
-        `joint_velocities` has one entry per movable joint of the robot body, in PyBullet order.
-        """
-        points = pb.getClosestPoints(
-            self._robot, self._human, self._max_distance, physicsClientId=self._client
-        )
-        best = None
-        for point in points:
-            if point[3] in self._links and (best is None or point[8] < best[8]):
-                best = point
-        if best is None:
-            return SeparationMeasurement(math.inf, 0.0, (0, 0, 0), (0, 0, 0), -1, -1, now_s)
-        robot_point = np.array(best[5])
-        human_point = np.array(best[6])
-        link = int(best[3])
-        velocity = self._point_velocity(link, robot_point, joint_velocities)
-        direction = human_point - robot_point
-        norm = float(np.linalg.norm(direction))
-        if norm > 1e-9:
-            approach = float(velocity @ direction) / norm
-        else:
-            # Touching or overlapping: any motion counts as approaching.
-            approach = float(np.linalg.norm(velocity))
-        return SeparationMeasurement(
-            distance_m=float(best[8]),
-            approach_speed_mps=approach,
-            robot_point=(float(robot_point[0]), float(robot_point[1]), float(robot_point[2])),
-            human_point=(float(human_point[0]), float(human_point[1]), float(human_point[2])),
-            robot_link=link,
-            human_part=int(best[4]),
-            time_s=now_s,
-            robot_point_speed_mps=float(np.linalg.norm(velocity)),
-        )
+    def _closest(self, distance: float) -> list[tuple[Any, ...]]:
+        rows = pb.getClosestPoints(self._robot, self._human, distance, physicsClientId=self._client)
+        best: dict[int, tuple[Any, ...]] = {}
+        for row in rows or ():
+            link = row[3]
+            if link in self._links and (link not in best or row[8] < best[link][8]):
+                best[link] = row
+        return list(best.values())
 
     def _point_velocity(
-        self, link: int, point: FloatArray, joint_velocities: Sequence[float]
-    ) -> FloatArray:
+        self, link: int, point: Point, q: list[float], dq: list[float]
+    ) -> tuple[float, float, float]:
         if link < 0:
-            return np.zeros(3)
-        client = self._client
+            return (0.0, 0.0, 0.0)
         state = pb.getLinkState(
-            self._robot, link, computeForwardKinematics=True, physicsClientId=client
+            self._robot, link, computeForwardKinematics=True, physicsClientId=self._client
         )
         inverse_position, inverse_orientation = pb.invertTransform(state[4], state[5])
-        local, _ = pb.multiplyTransforms(
-            inverse_position, inverse_orientation, point.tolist(), (0, 0, 0, 1)
-        )
-        positions = [
-            pb.getJointState(self._robot, j, physicsClientId=client)[0] for j in self._movable
-        ]
-        zeros = [0.0] * len(positions)
+        local, _ = pb.multiplyTransforms(inverse_position, inverse_orientation, point, _IDENTITY)
+        zeros = [0.0] * len(q)
         linear, _ = pb.calculateJacobian(
-            self._robot, link, list(local), positions, zeros, zeros, physicsClientId=client
+            self._robot, link, list(local), q, zeros, zeros, physicsClientId=self._client
         )
-        return np.asarray(linear) @ np.asarray(joint_velocities, dtype=np.float64)
+        vx, vy, vz = (sum(a * b for a, b in zip(row, dq, strict=True)) for row in linear)
+        return (vx, vy, vz)
+
+
+def _twist_velocity(state: tuple[Any, ...], point: Point) -> tuple[float, float, float]:
+    """Return v_com + ω × (point − com) (m/s) from a getLinkStates row with velocities."""
+    cx, cy, cz = state[0]
+    vx, vy, vz = state[6]
+    wx, wy, wz = state[7]
+    rx, ry, rz = point[0] - cx, point[1] - cy, point[2] - cz
+    return (vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, vz + wx * ry - wy * rx)
 
 
 class SpeedMonitor:
-    """Fail-safe monitor: starts stopped, stale/missing data or an overrun give 0, ramps up."""
+    """Fail-safe monitor: starts stopped; missing or stale data and overruns give 0; ramps up."""
 
     def __init__(self, params: SSMParameters) -> None:
         self._params = params
@@ -182,13 +228,28 @@ class SpeedMonitor:
         """Return the parameters applied."""
         return self._params
 
-    def update(self, now_s: float, measurement: SeparationMeasurement | None) -> float:
-        """Return the override for the tick at `now_s` (s)."""
-        if measurement is None or now_s - measurement.time_s > self._params.stale_after_s:
+    @property
+    def override(self) -> float:
+        """Return the override of the last tick."""
+        return self._override
+
+    def update(
+        self,
+        now_s: float,
+        measurement: SeparationMeasurement | Sequence[SeparationMeasurement] | None,
+    ) -> float:
+        """Return the override for the tick at `now_s` (s); several pairs: the lowest wins."""
+        if measurement is None:
+            pairs: Sequence[SeparationMeasurement] = ()
+        elif isinstance(measurement, SeparationMeasurement):
+            pairs = (measurement,)
+        else:
+            pairs = measurement
+        if not pairs or any(now_s - m.time_s > self._params.stale_after_s for m in pairs):
             target = 0.0
         else:
-            target = speed_override(
-                measurement.distance_m, measurement.approach_speed_mps, self._params
+            target = min(
+                speed_override(m.distance_m, m.approach_speed_mps, self._params) for m in pairs
             )
         if self._last_time is None or now_s < self._last_time:
             override = 0.0

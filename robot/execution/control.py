@@ -24,10 +24,11 @@ from enum import StrEnum
 import numpy as np
 from numpy.typing import NDArray
 
+from robot.execution.held_piece import held_piece_measurement
 from robot.scene.avatar import AvatarPath
 from robot.scene.collision import Contact
 from robot.scene.world import CellWorld
-from robot.ssm import SeparationSensor, SpeedMonitor, SSMParameters
+from robot.ssm import SeparationMeasurement, SeparationSensor, SpeedMonitor, SSMParameters
 from robot.timing.trajectory import TimedTrajectory
 
 FloatArray = NDArray[np.float64]
@@ -98,11 +99,17 @@ class ControlLoop:
         self._sensor: SeparationSensor | None = None
         if world.avatar is not None:
             self._sensor = SeparationSensor(
-                world.sim.client, world.robot, world.collision_links, world.avatar.body
+                world.sim.client,
+                world.robot,
+                world.collision_links,
+                world.avatar.body,
+                params=self.params,
             )
         self._last_override = 0.0  # the monitor starts stopped
         movable = world.movable_indices
         self._slots = [movable.index(j) for j in world.joint_indices]
+        self._finger_slots = [movable.index(j) for j in world.finger_indices]
+        self._positions = np.zeros(len(movable))
         self._velocity = np.zeros(len(movable))
 
     def run(
@@ -129,6 +136,7 @@ class ControlLoop:
         tcp: list[FloatArray] = []
         contacts: tuple[Contact, ...] = ()
         status = ExecutionStatus.COMPLETED
+        self._positions[self._finger_slots] = world.finger_positions()
         while True:
             tick_started = time.thread_time()
             if stop_requested is not None and stop_requested():
@@ -139,12 +147,22 @@ class ControlLoop:
             q, qd = trajectory.state_at(tau)
             world.set_configuration(q)
             if self._sensor is not None:
+                self._positions[self._slots] = q
                 self._velocity[self._slots] = qd
-                measurement = self._sensor.measure(self._velocity.tolist(), now_s=t)
-                min_separation = min(min_separation, measurement.distance_m)
-                override = self.monitor.update(t, measurement)
-                if measurement.distance_m <= 0.0:
-                    worker_contacts += 1
+                positions, velocities = self._positions.tolist(), self._velocity.tolist()
+                measurement = self._sensor.measure(positions, velocities, t)
+                measurements: list[SeparationMeasurement] | None = None
+                if measurement is not None:
+                    measurements = [measurement]
+                    held = held_piece_measurement(world, positions, velocities, t)
+                    if held is not None:
+                        measurements.append(held)
+                    closest = min(m.distance_m for m in measurements)
+                    min_separation = min(min_separation, closest)
+                    if closest <= 0.0:
+                        worker_contacts += 1
+                # No measurement (worker unobserved) reaches the monitor as None: a stop.
+                override = self.monitor.update(t, measurements)
             else:
                 override = 1.0  # no worker in this world: nothing to monitor
             if settings.check_contacts:

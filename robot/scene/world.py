@@ -179,6 +179,15 @@ class CellWorld:
         for joint in self.finger_indices:
             pb.resetJointState(self.robot, joint, half, physicsClientId=self.sim.client)
 
+    def finger_positions(self) -> tuple[float, float]:
+        """Return the two finger joint positions (m from closed), as PyBullet holds them."""
+        client = self.sim.client
+        left, right = (
+            float(pb.getJointState(self.robot, j, physicsClientId=client)[0])
+            for j in self.finger_indices
+        )
+        return left, right
+
     def link_transform(self, link: int) -> FloatArray:
         """Return the (4, 4) cell-frame pose of a robot link's frame."""
         state = pb.getLinkState(
