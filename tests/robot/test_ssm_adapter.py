@@ -9,7 +9,13 @@ import pytest
 
 from robot.scene.avatar import AvatarPose
 from robot.scene.world import CellWorld
-from robot.ssm import SeparationMeasurement, SeparationSensor, SpeedMonitor, SSMParameters, speed_override
+from robot.ssm import (
+    SeparationMeasurement,
+    SeparationSensor,
+    SpeedMonitor,
+    SSMParameters,
+    speed_override,
+)
 
 PARAMS = SSMParameters()
 
@@ -46,7 +52,9 @@ def test_the_monitor_is_fail_safe_and_ramps_up() -> None:
 def test_the_sensor_sees_link_geometry_and_the_approach_speed(world: CellWorld) -> None:
     assert world.avatar is not None
     world.set_avatar(AvatarPose(x=1.5, y=1.5))
-    sensor = SeparationSensor(world.sim.client, world.robot, world.collision_links, world.avatar.body)
+    sensor = SeparationSensor(
+        world.sim.client, world.robot, world.collision_links, world.avatar.body
+    )
     q = np.r_[0.4, world.model.preferred_posture()]
     movable = world.movable_indices
     slots = [movable.index(j) for j in world.joint_indices]
