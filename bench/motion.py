@@ -130,6 +130,36 @@ def _sites(
     return sites
 
 
+NOTES = """
+## How to read these figures
+
+- **First path** is `plan_motion`'s time to its first valid path in this process: start and goal
+  validity checks, the straight-line try (often enough between approach poses 30 cm above the
+  table), else RRTConnect to all candidate goals at once, then 20 ms of shortcutting. The
+  planning worker process adds pickling and a pipe round trip (its row). Targets: median
+  ≤ 50 ms, success ≥ 99 %.
+- **Human-aware cost** is Σ segment length (time metric: s at full joint speed) × mean SSM
+  slowdown λ = 1/s along it, with s from `robot.ssm.speed_override` at the predicted worker
+  pose and a nominal robot approach speed of 1 m/s; ratios below 1 mean BIT* found a path the
+  controller will slow down less for.
+- **Executed time under SSM**: each path is timed by toppra and executed by the 500 Hz loop with
+  the worker standing 0.8 m along the table from the goal, reaching over it; nominal is the same
+  trajectory with nobody near. ISO/TS 15066 with C 0.15 m, a_s 2.5 m/s², T_r 0.15 s,
+  v_h 1.6 m/s allows only 0.66 m/s of approach at 1 m and 0.14 m/s at 0.5 m, while a
+  time-optimal UR10e moves its wrist at 2-3 m/s: most of a move near the worker is slowed.
+  Human-aware paths keep farther away and lose less.
+- **Function durations** are simulated seconds of one executor run per cell (the worker walks
+  P0 → P3 along her lane in the "worker" columns); planning happens in wall-clock time and is not
+  part of them. Overruns (a tick's CPU time above 2 ms) each stop the robot for that tick, which
+  costs about 0.25 s of simulated time through the 2/s ramp; they come from rare 5-20 ms stalls
+  inside PyBullet's closest-point queries on this shared 2-core VM.
+"""
+
+
+def _nproc() -> str:
+    return subprocess.run(["nproc"], capture_output=True, text=True, check=False).stdout.strip()
+
+
 def _percentile(values: list[float], q: float) -> float:
     return float(np.percentile(values, q)) if values else math.nan
 
@@ -384,8 +414,19 @@ def main() -> None:
             + f" --seed {args.seed}`",
             "",
         ]
+        lscpu = subprocess.run(["lscpu"], capture_output=True, text=True, check=False).stdout
+        machine = [
+            "",
+            "`nproc; lscpu | head`:",
+            "",
+            "```",
+            _nproc(),
+            *lscpu.splitlines()[:10],
+            "```",
+        ]
         args.write.parent.mkdir(parents=True, exist_ok=True)
-        args.write.write_text("\n".join(header + lines) + "\n", encoding="utf-8")
+        text = "\n".join(header + lines + machine + ["", NOTES.strip(), ""])
+        args.write.write_text(text, encoding="utf-8")
     if args.render:
         render_station(layout, model, args.render)
 

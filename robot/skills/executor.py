@@ -9,6 +9,7 @@ time only (reported separately).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 import time
@@ -100,6 +101,9 @@ class ExecutorSettings:
     seat_press_m: float = 0.01  # press stroke seating a piece (pallet types without a bracket)
     unseat_lift_m: float = 0.02  # lift that frees a piece from its seat (no bracket)
     use_worker_process: bool = True  # plan in a crash-isolated process
+    #: BIT* human-aware improvement per planned move while a worker is at work (a worker path
+    #: was given); `planner.improve_time_s` applies otherwise. Wall-clock seconds.
+    improve_with_worker_s: float = 0.3
 
 
 @dataclass(slots=True)
@@ -456,7 +460,11 @@ class RobotExecutor:
         self, spec: WorldSpec, problem: MotionProblem, prediction: AvatarPose | None
     ) -> MotionPlan:
         factory = ScenePlanningFactory(spec=spec, state=self.world.state, worker=prediction)
-        return self.planner.plan(self.space, factory, problem, self.settings.planner)
+        settings = self.settings.planner
+        if self._worker_path is not None:
+            improve = max(settings.improve_time_s, self.settings.improve_with_worker_s)
+            settings = dataclasses.replace(settings, improve_time_s=improve)
+        return self.planner.plan(self.space, factory, problem, settings)
 
     def _retreat(self, step: Retreat, telemetry: _Telemetry) -> None:
         if self._last_reach is None:
