@@ -76,7 +76,6 @@ if TYPE_CHECKING:
         SimulationMode,
     )
     from robot.skills.executor import (
-        ExecutorSettings,
         RobotExecutor,
     )
     from robot.skills.results import (
@@ -85,6 +84,9 @@ if TYPE_CHECKING:
         ResultCode,
         RobotTaskResult,
         SkillResult,
+    )
+    from robot.skills.settings import (
+        ExecutorSettings,
     )
     from robot.skills.steps import (
         Tool,
@@ -133,7 +135,7 @@ _EXPORTS = {
     "PlanStatus": "robot.motion.planner",
     "PlannerSettings": "robot.motion.planner",
     "PlanningWorker": "robot.motion.worker",
-    "ExecutorSettings": "robot.skills.executor",
+    "ExecutorSettings": "robot.skills.settings",
     "RobotExecutor": "robot.skills.executor",
     "Progress": "robot.skills.results",
     "ProgressKind": "robot.skills.results",

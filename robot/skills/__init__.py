@@ -7,7 +7,6 @@ from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from robot.skills.executor import (
-        ExecutorSettings,
         RobotExecutor,
     )
     from robot.skills.ik import (
@@ -22,6 +21,9 @@ if TYPE_CHECKING:
         RobotTaskResult,
         SkillResult,
     )
+    from robot.skills.settings import (
+        ExecutorSettings,
+    )
     from robot.skills.steps import (
         Purpose,
         Step,
@@ -33,7 +35,7 @@ if TYPE_CHECKING:
     )
 
 _EXPORTS = {
-    "ExecutorSettings": "robot.skills.executor",
+    "ExecutorSettings": "robot.skills.settings",
     "RobotExecutor": "robot.skills.executor",
     "Progress": "robot.skills.results",
     "ProgressKind": "robot.skills.results",

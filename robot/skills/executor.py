@@ -9,31 +9,24 @@ time only (reported separately).
 
 from __future__ import annotations
 
-import dataclasses
 import math
-import threading
 import time
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as pb
 from numpy.typing import NDArray
 
-from robot.execution.control import ControlLoop, ControlSettings, ExecutionReport, ExecutionStatus
+from robot.execution.control import ControlLoop
 from robot.motion.backend import InProcessPlanner, PlannerBackend
-from robot.motion.planner import MotionPlan, MotionProblem, PlannerSettings, PlanStatus
-from robot.motion.space import JointSpace
 from robot.motion.worker import PlanningWorker
 from robot.scene.avatar import AvatarPath, AvatarPose
-from robot.scene.collision import Contact
 from robot.scene.layout import RobotTask, StationLayout
-from robot.scene.planning_scene import ScenePlanningFactory
 from robot.scene.robot_model import RobotModel
 from robot.scene.simulation import Simulation, SimulationMode
 from robot.scene.world import CellWorld, HeldPiece, SceneState, WorldSpec
-from robot.skills.ik import IKSettings, tool_pose_at
-from robot.skills.reach import ReachOption, find_reach_options
+from robot.skills.motions import MotionRunner, StepFailed, Telemetry
+from robot.skills.reach import find_reach_options
 from robot.skills.results import (
     Progress,
     ProgressKind,
@@ -41,6 +34,7 @@ from robot.skills.results import (
     RobotTaskResult,
     SkillResult,
 )
+from robot.skills.settings import ExecutorSettings
 from robot.skills.steps import (
     Fasten,
     Grasp,
@@ -59,7 +53,6 @@ from robot.skills.steps import (
     decompose,
     describe,
 )
-from robot.skills.straight import straight_path
 from robot.skills.targets import (
     approach_vector,
     bracket_stroke,
@@ -70,9 +63,6 @@ from robot.skills.targets import (
     place_targets,
     seat_targets,
 )
-from robot.ssm import SSMParameters
-from robot.timing.parametrize import TimingSettings, time_parametrize
-from robot.timing.trajectory import TimedTrajectory, stretched
 
 FloatArray = NDArray[np.float64]
 ProgressCallback = Callable[[Progress], None]
@@ -81,47 +71,6 @@ Pairs = list[tuple[int, int, int, int]]
 #: Tolerances of the grasp check: the piece must sit between the fingers, this close to centre.
 _GRASP_LATERAL_TOLERANCE = 0.01
 _GRASP_VERTICAL_TOLERANCE = 0.015
-
-
-@dataclass(frozen=True, slots=True)
-class ExecutorSettings:
-    """Everything tunable about task execution."""
-
-    planner: PlannerSettings = field(default_factory=PlannerSettings)
-    timing: TimingSettings = field(default_factory=TimingSettings)
-    control: ControlSettings = field(default_factory=ControlSettings)
-    ik: IKSettings = field(default_factory=IKSettings)
-    ssm: SSMParameters = field(default_factory=SSMParameters)
-    planning_padding_m: float = 0.01  # clearance the planner keeps from obstacles
-    goal_candidates: int = 4  # approach configurations handed to the planner per reach
-    tool_approach_m: float = 0.10  # straight approach above a nut or a bracket
-    straight_speed_mps: float = 0.25  # tool-point speed cap on straight moves
-    prediction_horizon_s: float = 1.0  # the planner's worker prediction looks this far ahead
-    hold_s: float = 5.0  # how long a stabilize task holds when the task does not say
-    seat_press_m: float = 0.01  # press stroke seating a piece (pallet types without a bracket)
-    unseat_lift_m: float = 0.02  # lift that frees a piece from its seat (no bracket)
-    use_worker_process: bool = True  # plan in a crash-isolated process
-    #: BIT* human-aware improvement per planned move while a worker is at work (a worker path
-    #: was given); `planner.improve_time_s` applies otherwise. Wall-clock seconds.
-    improve_with_worker_s: float = 0.3
-
-
-@dataclass(slots=True)
-class _Telemetry:
-    skills: list[SkillResult] = field(default_factory=list)
-    tcp: list[FloatArray] = field(default_factory=list)
-    planned: list[FloatArray] = field(default_factory=list)
-    min_separation: float = math.inf
-    safety_stops: int = 0
-    overruns: int = 0
-    collisions: tuple[Contact, ...] = ()
-
-
-class _StepFailed(Exception):  # noqa: N818 (internal control flow carrying a result)
-    def __init__(self, code: ResultCode, message: str) -> None:
-        super().__init__(message)
-        self.code = code
-        self.message = message
 
 
 class RobotExecutor:
@@ -143,31 +92,27 @@ class RobotExecutor:
     ) -> None:
         self.layout = layout
         self.model = model or RobotModel(track=layout.track, mount=layout.mount)
-        self.settings = settings or ExecutorSettings()
-        self.space = JointSpace(
-            tuple(self.model.lower), tuple(self.model.upper), tuple(self.model.max_velocity)
-        )
+        self._settings = settings or ExecutorSettings()
         self._sim = Simulation(mode=mode)
         self._planning_sim = Simulation()
         self.world = CellWorld(self._sim, WorldSpec(layout, self.model))
-        padding = self.settings.planning_padding_m
+        padding = self._settings.planning_padding_m
         self.planning_world = CellWorld(
             self._planning_sim, WorldSpec(layout, self.model, padding, with_avatar=False)
         )
-        self._planner_spec = WorldSpec(layout, self.model, padding, with_avatar=True)
-        self._fallback_spec = WorldSpec(layout, self.model, 0.0, with_avatar=True)
         self._owns_planner = planner is None
         self.planner: PlannerBackend = planner or (
-            PlanningWorker() if self.settings.use_worker_process else InProcessPlanner()
+            PlanningWorker() if self._settings.use_worker_process else InProcessPlanner()
         )
-        self.control = ControlLoop(
-            self.world, params=self.settings.ssm, settings=self.settings.control
+        self._motion = MotionRunner(
+            model=self.model,
+            world=self.world,
+            planning_world=self.planning_world,
+            planner=self.planner,
+            settings=self._settings,
         )
-        self.clock_s = 0.0
         self._tight = {layout.place(t).name for t in tight}
         self._tools = tools
-        self._stop = threading.Event()
-        self._worker_path: AvatarPath | None = None
         if worker is not None:
             self.world.set_avatar(worker)
         scene = SceneState()
@@ -180,6 +125,27 @@ class RobotExecutor:
         self._last_reach: tuple[Purpose, FloatArray, Pairs] | None = None
 
     # -- public API ------------------------------------------------------------------------
+
+    @property
+    def settings(self) -> ExecutorSettings:
+        """Return the settings in force."""
+        return self._settings
+
+    @settings.setter
+    def settings(self, settings: ExecutorSettings) -> None:
+        """Use new settings from the next step on (the control loop keeps its own)."""
+        self._settings = settings
+        self._motion.settings = settings
+
+    @property
+    def clock_s(self) -> float:
+        """Return the simulated time (s): it advances only while the robot executes."""
+        return self._motion.clock_s
+
+    @property
+    def control(self) -> ControlLoop:
+        """Return the control loop (its monitor persists across tasks)."""
+        return self._motion.control
 
     @property
     def scene(self) -> SceneState:
@@ -213,7 +179,7 @@ class RobotExecutor:
 
     def request_stop(self) -> None:
         """Stop the running task: the motion halts at the next control tick (thread-safe)."""
-        self._stop.set()
+        self._motion.stop_event.set()
         self.planner.cancel()
 
     def close(self) -> None:
@@ -237,10 +203,10 @@ class RobotExecutor:
         progress: ProgressCallback | None = None,
     ) -> RobotTaskResult:
         """Run `task` to completion or failure; see the module docstring."""
-        self._stop.clear()
-        self._worker_path = worker_path
+        self._motion.stop_event.clear()
+        self._motion.worker_path = worker_path
         started_clock = self.clock_s
-        telemetry = _Telemetry()
+        telemetry = Telemetry()
         emit = progress or (lambda _event: None)
         emit(Progress(ProgressKind.TASK_STARTED, task, time_s=self.clock_s))
         try:
@@ -258,7 +224,7 @@ class RobotExecutor:
         code, message = ResultCode.SUCCESS, ""
         for index, step in enumerate(steps, start=1):
             name = describe(step)
-            if self._stop.is_set():
+            if self._motion.stop_event.is_set():
                 code, message = ResultCode.STOPPED, f"stopped before '{name}'"
                 break
             emit(
@@ -288,7 +254,7 @@ class RobotExecutor:
 
             try:
                 self._run(step, telemetry, planned)
-            except _StepFailed as failure:
+            except StepFailed as failure:
                 code, message = failure.code, f"{name}: {failure.message}"
                 if (
                     len(telemetry.skills) == before
@@ -322,9 +288,7 @@ class RobotExecutor:
 
     # -- steps -------------------------------------------------------------------------------
 
-    def _run(
-        self, step: Step, telemetry: _Telemetry, planned: Callable[[FloatArray], None]
-    ) -> None:
+    def _run(self, step: Step, telemetry: Telemetry, planned: Callable[[FloatArray], None]) -> None:
         match step:
             case Reach():
                 self._reach(step, telemetry, planned)
@@ -336,19 +300,19 @@ class RobotExecutor:
                 self._grasp(step, telemetry)
             case Hold():
                 seconds = step.seconds if step.seconds is not None else self.settings.hold_s
-                self._dwell(describe(step), seconds, telemetry)
+                self._motion.dwell(describe(step), seconds, telemetry)
             case Release():
                 self._release(step, telemetry)
             case Fasten():
                 duration = self.model.screwdriver.screw_time_s
-                self._dwell(describe(step), duration, telemetry)
+                self._motion.dwell(describe(step), duration, telemetry)
                 if step.tighten:
                     self._tight.add(step.location)
                 else:
                     self._tight.discard(step.location)
 
     def _reach(
-        self, step: Reach, telemetry: _Telemetry, planned: Callable[[FloatArray], None]
+        self, step: Reach, telemetry: Telemetry, planned: Callable[[FloatArray], None]
     ) -> None:
         layout = self.layout
         place = layout.place(step.location)
@@ -409,7 +373,7 @@ class RobotExecutor:
         ik_time = time.perf_counter() - wall
         name = f"move to {place.name} {step.purpose.value} approach pose"
         if not search.options:
-            raise _StepFailed(
+            raise StepFailed(
                 ResultCode.NO_IK,
                 f"no collision-free IK solution with a free straight approach "
                 f"({search.targets} tool yaws, {search.configurations} configurations tried)",
@@ -418,10 +382,10 @@ class RobotExecutor:
         options = [o for o in search.options if o.target.opening == opening]
         if opening is not None and abs(opening - self.world.state.gripper_opening) > 1e-6:
             self._set_gripper(opening, telemetry)
-        chosen, plan, padded = self._plan_to(options)
+        chosen, plan, padded = self._motion.plan_to(options)
         planned(plan.tcp_path)
         telemetry.planned.append(plan.tcp_path)
-        self._follow(
+        self._motion.follow(
             name,
             plan.path,
             [],
@@ -429,7 +393,7 @@ class RobotExecutor:
             planning_time=ik_time + plan.planning_time_s,
             padded=padded,
         )
-        self._execute_straight(
+        self._motion.execute_straight(
             f"approach {step.purpose.value} at {place.name}",
             chosen.straight,
             flange_to_tool,
@@ -438,37 +402,9 @@ class RobotExecutor:
         )
         self._last_reach = (step.purpose, approach, allow)
 
-    def _plan_to(self, options: list[ReachOption]) -> tuple[ReachOption, MotionPlan, bool]:
-        """Plan to any option's approach configuration; also say whether padding was kept."""
-        goals = np.vstack([o.approach for o in options])
-        problem = MotionProblem.of(self.world.configuration, goals)
-        prediction = self._predicted_worker()
-        plan = self._request(self._planner_spec, problem, prediction)
-        padded = True
-        if plan.status is PlanStatus.INVALID_START:
-            # Stopped close to something: leave with the true geometry, no padding.
-            plan = self._request(self._fallback_spec, problem, prediction)
-            padded = False
-        if plan.status is PlanStatus.CANCELLED or self._stop.is_set():
-            raise _StepFailed(ResultCode.STOPPED, "stopped while planning")
-        if not plan.succeeded:
-            detail = plan.message or plan.status.value
-            raise _StepFailed(ResultCode.NO_PATH, f"planner: {detail}")
-        return options[plan.goal_index], plan, padded
-
-    def _request(
-        self, spec: WorldSpec, problem: MotionProblem, prediction: AvatarPose | None
-    ) -> MotionPlan:
-        factory = ScenePlanningFactory(spec=spec, state=self.world.state, worker=prediction)
-        settings = self.settings.planner
-        if self._worker_path is not None:
-            improve = max(settings.improve_time_s, self.settings.improve_with_worker_s)
-            settings = dataclasses.replace(settings, improve_time_s=improve)
-        return self.planner.plan(self.space, factory, problem, settings)
-
-    def _retreat(self, step: Retreat, telemetry: _Telemetry) -> None:
+    def _retreat(self, step: Retreat, telemetry: Telemetry) -> None:
         if self._last_reach is None:
-            raise _StepFailed(ResultCode.PRECONDITION_FAILED, "nothing to retreat from")
+            raise StepFailed(ResultCode.PRECONDITION_FAILED, "nothing to retreat from")
         purpose, approach, _ = self._last_reach
         tool = self.model.screwdriver_tcp() if purpose is Purpose.NUT else self.model.gripper_tcp()
         allow: Pairs = []
@@ -487,164 +423,18 @@ class RobotExecutor:
                     -1,
                 )
             )
-        self._straight(describe(step), approach, tool, allow, telemetry)
+        self._motion.straight(describe(step), approach, tool, allow, telemetry)
 
-    def _straight(
-        self,
-        name: str,
-        displacement: FloatArray,
-        flange_to_tool: FloatArray,
-        allow: Pairs,
-        telemetry: _Telemetry,
-    ) -> None:
-        wall = time.perf_counter()
-        path = straight_path(
-            self.model,
-            self.world,
-            self.world.configuration,
-            displacement,
-            flange_to_tool,
-            allow=allow,
-        )
-        if path is None:
-            raise _StepFailed(
-                ResultCode.NO_IK, "the straight move has no continuous collision-free IK branch"
-            )
-        self._execute_straight(
-            name, path, flange_to_tool, allow, telemetry, planning_time=time.perf_counter() - wall
-        )
-
-    def _execute_straight(
-        self,
-        name: str,
-        path: FloatArray,
-        flange_to_tool: FloatArray,
-        allow: Pairs,
-        telemetry: _Telemetry,
-        *,
-        planning_time: float = 0.0,
-    ) -> None:
-        trajectory = self._timed(path, allow)
-        # Cap the tool-point speed: time-optimal joint motion would rush the last centimetres.
-        points = np.array(
-            [tool_pose_at(self.model, q, flange_to_tool)[:3, 3] for q in trajectory.positions[::5]]
-        )
-        if len(points) > 1:
-            peak = float(np.max(np.linalg.norm(np.diff(points, axis=0), axis=1))) / (
-                5 * trajectory.dt
-            )
-            if peak > self.settings.straight_speed_mps:
-                trajectory = stretched(trajectory, peak / self.settings.straight_speed_mps)
-        self._execute(name, trajectory, allow, telemetry, planning_time=planning_time)
-
-    def _follow(
-        self,
-        name: str,
-        path: FloatArray,
-        allow: Pairs,
-        telemetry: _Telemetry,
-        *,
-        planning_time: float,
-        padded: bool,
-    ) -> None:
-        # A planned path is re-checked where it was planned: in the padded world, so a spline
-        # that cuts into the clearance is refitted before it can graze anything.
-        world = self.planning_world if padded else self.world
-        trajectory = self._timed(path, allow, world=world)
-        self._execute(name, trajectory, allow, telemetry, planning_time=planning_time)
-
-    def _timed(
-        self, path: FloatArray, allow: Pairs, *, world: CellWorld | None = None
-    ) -> TimedTrajectory:
-        """Time `path`, re-checking the fitted trajectory in `world` (default: true geometry)."""
-        world = world or self.world
-        saved = world.configuration
-
-        def free(q: FloatArray) -> bool:
-            return world.collision_free(q)
-
-        try:
-            with world.allowing(allow):
-                result = time_parametrize(
-                    path,
-                    max_velocity=self.model.max_velocity,
-                    max_acceleration=self.model.max_acceleration,
-                    is_valid=free,
-                    settings=self.settings.timing,
-                )
-        finally:
-            world.set_configuration(saved)
-        return result.trajectory
-
-    def _execute(
-        self,
-        name: str,
-        trajectory: TimedTrajectory,
-        allow: Pairs,
-        telemetry: _Telemetry,
-        *,
-        planning_time: float = 0.0,
-    ) -> ExecutionReport:
-        with self.world.allowing(allow):
-            report = self.control.run(
-                trajectory,
-                start_time_s=self.clock_s,
-                avatar_path=self._worker_path,
-                stop_requested=self._stop.is_set,
-            )
-        self.clock_s = report.end_time_s
-        self.planning_world.set_configuration(report.final_configuration)
-        telemetry.tcp.append(report.tcp_path)
-        telemetry.min_separation = min(telemetry.min_separation, report.min_separation_m)
-        telemetry.safety_stops += report.safety_stops
-        telemetry.overruns += report.overruns
-        code = {
-            ExecutionStatus.COMPLETED: ResultCode.SUCCESS,
-            ExecutionStatus.STOPPED: ResultCode.STOPPED,
-            ExecutionStatus.COLLISION: ResultCode.COLLISION,
-            ExecutionStatus.TIMEOUT: ResultCode.TIMEOUT,
-        }[report.status]
-        message = ""
-        if report.status is ExecutionStatus.COLLISION:
-            telemetry.collisions += report.contacts
-            message = "; ".join(c.describe() for c in report.contacts)
-        elif report.status is ExecutionStatus.TIMEOUT:
-            message = (
-                f"held up by the worker for more than {self.settings.control.max_wait_s:.0f} s"
-            )
-        elif report.status is ExecutionStatus.STOPPED:
-            message = "stop requested"
-        telemetry.skills.append(
-            SkillResult(
-                name,
-                code,
-                report.duration_s,
-                planning_time_s=planning_time,
-                message=message,
-                min_separation_m=report.min_separation_m,
-                safety_stops=report.safety_stops,
-            )
-        )
-        if code is not ResultCode.SUCCESS:
-            raise _StepFailed(code, message)
-        return report
-
-    def _dwell(self, name: str, duration_s: float, telemetry: _Telemetry) -> None:
-        trajectory = TimedTrajectory.hold(
-            self.world.configuration, duration_s, dt=self.settings.timing.dt
-        )
-        self._execute(name, trajectory, [], telemetry)
-
-    def _set_gripper(self, opening: float, telemetry: _Telemetry) -> None:
+    def _set_gripper(self, opening: float, telemetry: Telemetry) -> None:
         travel = abs(opening - self.world.state.gripper_opening)
-        self._dwell(
+        self._motion.dwell(
             f"open gripper to {opening * 1000:.0f} mm",
             travel / (2 * self.model.gripper.finger_speed),
             telemetry,
         )
         self._apply(self.world.state.holding(self.world.state.held, opening=opening))
 
-    def _push(self, step: Push, telemetry: _Telemetry) -> None:
+    def _push(self, step: Push, telemetry: Telemetry) -> None:
         place = self.layout.place(step.location)
         allow: Pairs = []
         if step.stroke is Stroke.BRACKET:
@@ -659,9 +449,9 @@ class RobotExecutor:
             stroke = np.array([0.0, 0.0, lift if step.stroke is Stroke.LIFT else -lift])
             if self.world.held_body is not None:
                 allow = [(self.world.held_body, -1, self.world.support_body(place.name), -1)]
-        self._straight(describe(step), stroke, self.model.gripper_tcp(), allow, telemetry)
+        self._motion.straight(describe(step), stroke, self.model.gripper_tcp(), allow, telemetry)
 
-    def _grasp(self, step: Grasp, telemetry: _Telemetry) -> None:
+    def _grasp(self, step: Grasp, telemetry: Telemetry) -> None:
         name = describe(step)
         place = self.layout.place(step.location)
         piece = self.layout.workpiece(step.workpiece)
@@ -669,9 +459,9 @@ class RobotExecutor:
         speed = 2 * self.model.gripper.finger_speed  # the jaw closes with both fingers
         body = self.world.piece_body(place.name)
         if body is None:
-            self._dwell(name, opening / speed, telemetry)
+            self._motion.dwell(name, opening / speed, telemetry)
             self._apply(self.world.state.holding(None, opening=0.0))
-            raise _StepFailed(
+            raise StepFailed(
                 ResultCode.GRASP_FAILURE, f"the gripper closed on nothing at {place.name}"
             )
         tcp = self.world.link_transform(self.world.gripper_tcp_link)
@@ -680,7 +470,7 @@ class RobotExecutor:
         # The piece's extent along the closing axis (the tool x axis).
         size = np.array(piece.shape.size.as_tuple())
         across = float(np.abs(local[0, :3]) @ size)
-        self._dwell(name, max(opening - across, 0.0) / speed, telemetry)
+        self._motion.dwell(name, max(opening - across, 0.0) / speed, telemetry)
         # The tool z axis points down: the piece centre lies this far along it from the TCP.
         expected_depth = piece.grasp_offset.z - piece.shape.size.z / 2
         lateral = math.hypot(local[0, 3], local[1, 3])
@@ -689,7 +479,7 @@ class RobotExecutor:
             or abs(local[2, 3] - expected_depth) > _GRASP_VERTICAL_TOLERANCE
             or across > opening
         ):
-            raise _StepFailed(
+            raise StepFailed(
                 ResultCode.GRASP_FAILURE,
                 f"the piece at {place.name} is not between the fingers (centre at "
                 f"{np.round(local[:3, 3] * 1000).tolist()} mm from the tool point, "
@@ -698,18 +488,18 @@ class RobotExecutor:
         held = held_piece_for(tcp, piece_pose, piece.name)
         self._apply(self.world.state.with_piece(place.name, None).holding(held, opening=across))
 
-    def _release(self, step: Release, telemetry: _Telemetry) -> None:
+    def _release(self, step: Release, telemetry: Telemetry) -> None:
         name = describe(step)
         place = self.layout.place(step.location)
         held = self.world.state.held
         if held is None:
-            raise _StepFailed(ResultCode.PRECONDITION_FAILED, "nothing to release")
+            raise StepFailed(ResultCode.PRECONDITION_FAILED, "nothing to release")
         piece = self.layout.workpiece(held.workpiece)
         opening = min(
             self.world.state.gripper_opening + self.model.gripper.clearance,
             self.model.gripper.max_opening,
         )
-        self._dwell(
+        self._motion.dwell(
             name, self.model.gripper.clearance / (2 * self.model.gripper.finger_speed), telemetry
         )
         boxes = {c.name for c in self.layout.containers}
@@ -736,13 +526,6 @@ class RobotExecutor:
         relative[2, 3] = depth
         return HeldPiece(piece.name, tuple(relative.flatten())), piece.shape.size.x
 
-    def _predicted_worker(self) -> AvatarPose | None:
-        if self.world.avatar is None:
-            return None
-        if self._worker_path is not None:
-            return self._worker_path.pose_at(self.clock_s + self.settings.prediction_horizon_s)
-        return self.world.avatar.pose
-
     def _apply(self, state: SceneState) -> None:
         self.world.apply(state)
         self.planning_world.apply(state)
@@ -754,7 +537,7 @@ class RobotExecutor:
         code: ResultCode,
         message: str,
         started_clock: float,
-        telemetry: _Telemetry,
+        telemetry: Telemetry,
         emit: ProgressCallback,
     ) -> RobotTaskResult:
         result = RobotTaskResult(

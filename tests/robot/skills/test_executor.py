@@ -18,8 +18,9 @@ from robot.motion.planner import PlannerSettings
 from robot.motion.worker import PlanningWorker
 from robot.scene.avatar import AvatarPose, avatar_motion_for
 from robot.scene.layout import HumanTask, Pose, RobotTask, StationLayout, TaskKind, Vector3
-from robot.skills.executor import ExecutorSettings, RobotExecutor
+from robot.skills.executor import RobotExecutor
 from robot.skills.results import Progress, ProgressKind, ResultCode
+from robot.skills.settings import ExecutorSettings
 from robot.skills.steps import Tool
 
 Make = Callable[..., RobotExecutor]
