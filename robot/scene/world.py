@@ -294,17 +294,24 @@ class CellWorld:
         return found
 
     def separation(self, *, max_distance: float = 5.0) -> float:
-        """Return the smallest distance (m) between robot or held piece and the avatar."""
+        """Return the smallest distance (m) between robot or held piece and the avatar.
+
+        Distances to the robot are corrected by the padding, so padded and true worlds agree;
+        `max_distance` bounds the query (farther is reported as infinite).
+        """
         if self.avatar is None:
             return math.inf
         client = self.sim.client
+        sources = [(self.robot, self.spec.padding)]
+        if self._bodies.held is not None:
+            sources.append((self._bodies.held, 0.0))  # held pieces are not padded
         best = math.inf
-        for source in [self.robot] + ([self._bodies.held] if self._bodies.held is not None else []):
+        for source, padding in sources:
             for point in pb.getClosestPoints(
                 source, self.avatar.body, max_distance, physicsClientId=client
             ):
-                best = min(best, point[8])
-        return best + self.spec.padding if math.isfinite(best) else math.inf
+                best = min(best, point[8] + padding)
+        return best
 
     @contextmanager
     def allowing(self, pairs: Iterable[tuple[int, int, int, int]]) -> Iterator[None]:
