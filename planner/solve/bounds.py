@@ -1,0 +1,106 @@
+"""Static lower bounds on token durations, read from the rules' distance constraints.
+
+A functional token that CONTAINS a chain of tasks lasts at least as long as the chain; a Busy
+token a process lies DURING lasts at least as long as the process. CP-SAT does not infer such
+differences from bounds propagation, so without them its no-overlap reasoning sees a position's
+Busy tokens as 1 unit long and its lower bounds stay weak. Each rule instance is a small simple
+temporal network (trigger, token variables, relations, duration bounds); its shortest paths give
+the least duration of each token in that rule, bottom-up (children first) then top-down.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import NegativeCycleError, shortest_path
+
+from planner.solve.expansion import Alternative, Candidate
+from planner.solve.relations import Point, Role, distances
+
+INFEASIBLE = 2**62
+
+
+@dataclass(frozen=True, slots=True)
+class DurationBounds:
+    """Per candidate its least duration; per (candidate, alternative) the trigger's least one.
+
+    A least duration of INFEASIBLE means the candidate (or alternative) cannot be in a plan.
+    """
+
+    least: list[int]
+    alternatives: dict[tuple[int, int], int]
+
+
+def _rule_bounds(
+    trigger: Candidate,
+    alternative: Alternative,
+    least: list[int],
+    most: list[int],
+) -> dict[int, int] | None:
+    """Return the least duration of each token of the rule instance; None if inconsistent."""
+    members = [trigger.index, *alternative.children.values()]
+    slot = {index: i for i, index in enumerate(dict.fromkeys(members))}
+    size = 2 * len(slot)
+    edges: dict[tuple[int, int], int] = {}
+
+    def add(u: int, v: int, weight: int) -> None:  # t[v] − t[u] ≤ weight
+        if (u, v) not in edges or weight < edges[(u, v)]:
+            edges[(u, v)] = weight
+
+    for index, i in slot.items():
+        add(2 * i, 2 * i + 1, most[index])
+        add(2 * i + 1, 2 * i, -least[index])
+    for relation in alternative.rule.relations:
+        ends = {
+            Role.A: trigger.index
+            if relation.source is None
+            else alternative.children[relation.source],
+            Role.B: alternative.children[relation.target],
+        }
+        for d in distances(relation.kind, relation.bounds):
+            x = 2 * slot[ends[d.frm[0]]] + (d.frm[1] is Point.END)
+            y = 2 * slot[ends[d.to[0]]] + (d.to[1] is Point.END)
+            if d.upper is not None:
+                add(x, y, d.upper)
+            add(y, x, -d.lower)
+    rows = np.array([u for u, _ in edges], dtype=np.int64)
+    cols = np.array([v for _, v in edges], dtype=np.int64)
+    weights = np.array(list(edges.values()), dtype=np.float64)
+    graph = csr_matrix((weights, (rows, cols)), shape=(size, size))
+    try:
+        matrix = shortest_path(graph, method="J", directed=True)
+    except NegativeCycleError:
+        return None
+    return {index: int(-matrix[2 * i + 1, 2 * i]) for index, i in slot.items()}
+
+
+def least_durations(
+    candidates: list[Candidate], lower: list[int], upper: list[int]
+) -> DurationBounds:
+    """Return static least durations given each candidate's own duration bounds."""
+    least = list(lower)
+    alternatives: dict[tuple[int, int], int] = {}
+
+    def visit(c: Candidate, *, update_children: bool) -> None:
+        per_alternative = []
+        for k, alternative in enumerate(c.alternatives):
+            found = _rule_bounds(c, alternative, least, upper)
+            if found is None:
+                per_alternative.append(INFEASIBLE)
+                alternatives[(c.index, k)] = INFEASIBLE
+                continue
+            per_alternative.append(found[c.index])
+            alternatives[(c.index, k)] = max(found[c.index], alternatives.get((c.index, k), 0))
+            if update_children:
+                for child in alternative.children.values():
+                    least[child] = max(least[child], found[child])
+        if per_alternative and c.can_be_fresh and not c.merge_targets:
+            least[c.index] = max(least[c.index], min(per_alternative))
+
+    for c in reversed(candidates):
+        visit(c, update_children=False)
+    for c in candidates:
+        visit(c, update_children=True)
+    return DurationBounds(least, alternatives)

@@ -1,0 +1,498 @@
+"""The CP-SAT model of a candidate structure: presence, alternatives, unification, schedule.
+
+Per candidate: start and end variables, a duration (a variable within the value's bounds, or a
+constant for a contingent value: its nominal or its worst-case duration, by `DurationMode`), an
+*active* literal (the alternative naming it is chosen), a *fresh* literal (it is a token of its
+own) and one literal per unification target. Relations of a rule are linear constraints enforced
+by the rule's literal. Each primitive timeline gets a no-overlap constraint over the fresh tokens'
+intervals stretched by the smallest legal gap, plus exact pairwise gap constraints where the
+legal gaps depend on the pair of values (`planner.solve.gaps`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ortools.sat.python import cp_model
+
+from planner.domain.model import AgentKind, Domain, Problem, TimelineRole
+from planner.domain.plan import TokenKind
+from planner.solve.bounds import least_durations
+from planner.solve.compaction import find_hulls
+from planner.solve.expansion import Candidate, Expansion
+from planner.solve.gaps import TransitionGaps, clamp_duration, filler_values
+from planner.solve.objectives import DurationMode, Objective, ObjectiveKind
+from planner.solve.relations import Point, Role, distances
+from planner.solve.timelines import Member, TimelineModel
+
+#: Risk weights are floats; the model counts them in thousandths.
+RISK_SCALE = 1000
+#: Objective weights are floats; weighted sums count them in thousandths.
+WEIGHT_SCALE = 1000
+
+Literal = cp_model.BoolVarT
+Expr = cp_model.LinearExpr | cp_model.IntVar | int
+
+
+@dataclass(slots=True)
+class CandidateVars:
+    """The solver variables of one candidate."""
+
+    start: cp_model.IntVar
+    end: cp_model.IntVar
+    duration: cp_model.IntVar | int
+    lower: int  # the smallest duration the candidate may take
+    start_window: tuple[int, int]
+    active: Literal
+    fresh: Literal
+    rules: list[Literal] = field(default_factory=list)
+    merges: dict[int, Literal] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectiveExpression:
+    """An integer objective and the divisor that turns its value into natural units."""
+
+    expr: Expr
+    divisor: int
+
+
+@dataclass(frozen=True, slots=True)
+class Cap:
+    """An upper bound on one variable whose value can be changed between solves."""
+
+    constraint: cp_model.Constraint
+
+    def set(self, upper: int) -> None:
+        """Move the bound to `upper`."""
+        self.constraint.proto.linear.domain[1] = upper
+
+    def lift(self) -> None:
+        """Remove the bound."""
+        self.set(2**62)
+
+
+@dataclass(slots=True)
+class PlanningModel:
+    """A built model with handles on everything the search and the extraction read."""
+
+    model: cp_model.CpModel
+    expansion: Expansion
+    vars: list[CandidateVars]
+    makespan: cp_model.IntVar
+    origin: int
+    horizon: int
+    durations: DurationMode
+    gaps: dict[str, TransitionGaps]
+    risk_terms: list[tuple[int, Literal]] = field(default_factory=list)
+    risk_pairs: list[tuple[int, int]] = field(default_factory=list)  # (human, robot) candidates
+    loads: dict[str, Expr] = field(default_factory=dict)
+    static_conflicts: list[str] = field(default_factory=list)
+    risk_total: cp_model.IntVar | None = None
+    circuits: list[str] = field(default_factory=list)  # timelines ordered by a circuit
+    least: list[int] = field(default_factory=list)  # static least duration per candidate
+    free_facts: set[int] = field(default_factory=set)  # initial facts whose end may stretch
+    compacted: int = 0  # containers constrained to the hull of their contents
+    _balance: Expr | None = None
+
+    def term(self, kind: ObjectiveKind) -> tuple[Expr, int]:
+        """Return the integer expression of a measure and its scale (value = expr / scale)."""
+        if kind is ObjectiveKind.MAKESPAN:
+            return self.makespan - self.origin, 1
+        if kind is ObjectiveKind.RISK:
+            return (0 if self.risk_total is None else self.risk_total), RISK_SCALE
+        return self._balance_expr(), 1
+
+    def _balance_expr(self) -> Expr:
+        if self._balance is None:
+            if len(self.loads) < 2:
+                self._balance = 0
+            else:
+                span = self.horizon - self.origin
+                largest = self.model.new_int_var(0, span * len(self.vars), "load_max")
+                smallest = self.model.new_int_var(0, span * len(self.vars), "load_min")
+                for load in self.loads.values():
+                    self.model.add(largest >= load)
+                    self.model.add(smallest <= load)
+                self._balance = largest - smallest
+        return self._balance
+
+    def cap(self, variable: cp_model.IntVar, upper: int) -> Cap:
+        """Add `variable ≤ upper`, which `Cap.set` can later move (or lift)."""
+        return Cap(self.model.add(variable <= upper))
+
+    def objective(self, objective: Objective) -> ObjectiveExpression:
+        """Return the objective as one integer expression with its divisor."""
+        if len(objective.terms) == 1:
+            kind, weight = objective.terms[0]
+            expr, scale = self.term(kind)
+            if weight == 1:
+                return ObjectiveExpression(expr, scale)
+        parts: list[Expr] = []
+        coefficients: list[int] = []
+        for kind, weight in objective.terms:
+            expr, scale = self.term(kind)
+            parts.append(expr)
+            coefficients.append(round(weight * WEIGHT_SCALE) * (RISK_SCALE // scale))
+        return ObjectiveExpression(
+            cp_model.LinearExpr.weighted_sum(parts, coefficients), WEIGHT_SCALE * RISK_SCALE
+        )
+
+
+def build_model(
+    domain: Domain,
+    problem: Problem,
+    expansion: Expansion,
+    *,
+    durations: DurationMode,
+    with_risk: bool,
+    with_loads: bool,
+) -> PlanningModel:
+    """Return the CP-SAT model of `expansion` (see the module docstring)."""
+    builder = _Builder(domain, problem, expansion, durations)
+    builder.add_candidates()
+    builder.add_merges()
+    builder.add_relations()
+    builder.add_problem_relations()
+    builder.add_unary_timelines()
+    builder.add_compaction()
+    builder.add_makespan()
+    if with_risk:
+        builder.add_risk()
+    if with_loads:
+        builder.add_loads()
+    return builder.result
+
+
+class _Builder:
+    def __init__(
+        self, domain: Domain, problem: Problem, expansion: Expansion, durations: DurationMode
+    ) -> None:
+        self.domain = domain
+        self.problem = problem
+        self.expansion = expansion
+        self.candidates = expansion.candidates
+        self.origin = domain.origin
+        self.horizon = problem.horizon if problem.horizon is not None else domain.horizon
+        self.span = self.horizon - self.origin
+        self.model = cp_model.CpModel()
+        self.true = self.model.new_bool_var("true")
+        self.model.add(self.true == 1)
+        self.false = self.true.negated()
+        self.vars: list[CandidateVars] = []
+        self.result = PlanningModel(
+            model=self.model,
+            expansion=expansion,
+            vars=self.vars,
+            makespan=self.model.new_int_var(self.origin, self.horizon, "makespan"),
+            origin=self.origin,
+            horizon=self.horizon,
+            durations=durations,
+            gaps={},
+        )
+
+    # -- candidates ------------------------------------------------------------------------
+
+    def _window(self, lower: int, upper: int | None) -> tuple[int, int]:
+        hi = self.horizon if upper is None else min(upper, self.horizon)
+        return max(lower, self.origin), hi
+
+    def _own_bounds(self, c: Candidate) -> tuple[int, int, tuple[int, int], tuple[int, int], bool]:
+        """Return a candidate's duration bounds as modelled, its windows, and if it is fixed."""
+        value = self.domain.state_variable(c.component).value(c.value)
+        lower, upper = clamp_duration(value.duration, self.span)
+        start_window = end_window = (self.origin, self.horizon)
+        token = c.problem_token
+        if token is not None:
+            t_lower, t_upper = clamp_duration(token.duration, self.span)
+            lower, upper = max(lower, t_lower), min(upper, t_upper)
+            start_window = self._window(token.start.lower, token.start.upper)
+            end_window = self._window(token.end.lower, token.end.upper)
+        fixed = value.controllability.contingent and lower <= upper
+        if fixed:
+            if self.result.durations is DurationMode.WORST_CASE:
+                lower = upper
+            else:
+                lower = upper = min(max(value.expected_duration, lower), upper)
+        return lower, upper, start_window, end_window, fixed
+
+    def add_candidates(self) -> None:
+        model = self.model
+        own = [self._own_bounds(c) for c in self.candidates]
+        bounds = least_durations(self.candidates, [o[0] for o in own], [o[1] for o in own])
+        self.result.least = bounds.least
+        for c in self.candidates:
+            lower, upper, start_window, end_window, fixed = own[c.index]
+            least = bounds.least[c.index]
+            token = c.problem_token
+            impossible = (
+                least > upper
+                or start_window[0] > start_window[1]
+                or end_window[0] > end_window[1]
+                or start_window[0] + least > end_window[1]
+            )
+            if impossible and c.kind is not TokenKind.REQUIRED:
+                value = self.domain.state_variable(c.component).value(c.value)
+                what = f"{c.kind.value} {token.id}" if token is not None else f"token {c.value}"
+                self.result.static_conflicts.append(
+                    f"{what} on {c.component}: its duration {value.duration} cannot fit its "
+                    f"windows (start {list(start_window)}, end {list(end_window)}) within the "
+                    f"horizon {self.horizon}"
+                )
+            if impossible:
+                least = upper = lower
+                start_window = end_window = (self.origin, self.horizon)
+            start = model.new_int_var(*start_window, f"s{c.index}")
+            end = model.new_int_var(*end_window, f"e{c.index}")
+            duration: cp_model.IntVar | int
+            duration = upper if fixed else model.new_int_var(least, upper, f"d{c.index}")
+            model.add(end == start + duration)
+            if c.kind is TokenKind.REQUIRED:
+                parent = self.vars[c.parent] if c.parent is not None else None
+                assert parent is not None and c.alternative is not None
+                active = parent.rules[c.alternative]
+            else:
+                active = self.true
+            if impossible:
+                model.add(active == 0)
+            fresh = self._fresh_literal(c, active)
+            entry = CandidateVars(start, end, duration, least, start_window, active, fresh)
+            if c.alternatives:
+                entry.rules = [
+                    model.new_bool_var(f"r{c.index}_{k}") for k in range(len(c.alternatives))
+                ]
+                model.add(cp_model.LinearExpr.sum(entry.rules) == fresh)
+                for k, literal in enumerate(entry.rules):
+                    at_least = bounds.alternatives.get((c.index, k), 0)
+                    if at_least > upper:
+                        model.add(literal == 0)
+                    elif at_least > least and not fixed:
+                        model.add(duration >= at_least).only_enforce_if(literal)
+            elif c.has_rules:
+                model.add(fresh == 0)  # not expanded: it cannot satisfy a rule of its own
+            if c.kind is TokenKind.REQUIRED:
+                model.add(start == self.origin).only_enforce_if(active.negated())
+                if isinstance(duration, cp_model.IntVar):
+                    model.add(duration == least).only_enforce_if(active.negated())
+            self.vars.append(entry)
+
+    def _fresh_literal(self, c: Candidate, active: Literal) -> Literal:
+        if c.kind is not TokenKind.REQUIRED:
+            return active
+        if not c.merge_targets:
+            if not c.can_be_fresh:
+                self.model.add(active == 0)
+                return self.false
+            return active
+        return self.model.new_bool_var(f"f{c.index}") if c.can_be_fresh else self.false
+
+    def add_merges(self) -> None:
+        model = self.model
+        for c, entry in zip(self.candidates, self.vars, strict=True):
+            if not c.merge_targets:
+                continue
+            for target in c.merge_targets:
+                literal = model.new_bool_var(f"m{c.index}_{target}")
+                entry.merges[target] = literal
+                other = self.vars[target]
+                model.add_implication(literal, other.fresh)
+                model.add(entry.start == other.start).only_enforce_if(literal)
+                model.add(entry.end == other.end).only_enforce_if(literal)
+            model.add(
+                cp_model.LinearExpr.sum([entry.fresh, *entry.merges.values()]) == entry.active
+            )
+
+    # -- relations -------------------------------------------------------------------------
+
+    def _point(self, index: int, point: Point) -> cp_model.IntVar:
+        entry = self.vars[index]
+        return entry.start if point is Point.START else entry.end
+
+    def _post_distance(
+        self, x: cp_model.IntVar, y: cp_model.IntVar, lower: int, upper: int | None, lit: Literal
+    ) -> None:
+        if lower > -self.span:
+            self.model.add(y - x >= lower).only_enforce_if(lit)
+        if upper is not None and upper < self.span:
+            self.model.add(y - x <= upper).only_enforce_if(lit)
+
+    def add_relations(self) -> None:
+        for c, entry in zip(self.candidates, self.vars, strict=True):
+            for alternative, literal in zip(c.alternatives, entry.rules, strict=True):
+                for relation in alternative.rule.relations:
+                    ends = {
+                        Role.A: c.index
+                        if relation.source is None
+                        else alternative.children[relation.source],
+                        Role.B: alternative.children[relation.target],
+                    }
+                    for d in distances(relation.kind, relation.bounds):
+                        self._post_distance(
+                            self._point(ends[d.frm[0]], d.frm[1]),
+                            self._point(ends[d.to[0]], d.to[1]),
+                            d.lower,
+                            d.upper,
+                            literal,
+                        )
+
+    def add_problem_relations(self) -> None:
+        by_id = {
+            c.problem_token.id: c.index for c in self.candidates if c.problem_token is not None
+        }
+        for relation in self.problem.relations:
+            assert relation.source is not None
+            ends = {Role.A: by_id[relation.source], Role.B: by_id[relation.target]}
+            for d in distances(relation.kind, relation.bounds):
+                self._post_distance(
+                    self._point(ends[d.frm[0]], d.frm[1]),
+                    self._point(ends[d.to[0]], d.to[1]),
+                    d.lower,
+                    d.upper,
+                    self.true,
+                )
+
+    # -- unary timelines -------------------------------------------------------------------
+
+    def add_unary_timelines(self) -> None:
+        members: dict[str, list[Candidate]] = {}
+        for c in self.candidates:
+            if c.role is TimelineRole.PRIMITIVE and (c.can_be_fresh or c.kind is TokenKind.FACT):
+                members.setdefault(c.component, []).append(c)
+        for sv in self.domain.state_variables:
+            group = members.get(sv.component)
+            if not group:
+                continue
+            fill = TransitionGaps(sv, self.span, filler_values(self.domain, self.problem, sv))
+            self.result.gaps[sv.component] = fill
+            timeline = TimelineModel(
+                self.model,
+                [self._member(c) for c in group],
+                fill,
+                TransitionGaps(sv, self.span),
+                origin=self.origin,
+                horizon=self.horizon,
+                makespan=self.result.makespan - self.origin,
+            )
+            timeline.post()
+            if timeline.used_circuit:
+                self.result.circuits.append(sv.component)
+
+    def _member(self, c: Candidate) -> Member:
+        entry = self.vars[c.index]
+        first = c.kind is TokenKind.FACT and entry.start_window[1] <= self.origin
+        free = first and self._free_end(c)
+        if free:
+            self.result.free_facts.add(c.index)
+        return Member(
+            c, entry.start, entry.end, entry.duration, entry.lower, entry.fresh, first, free
+        )
+
+    def _free_end(self, c: Candidate) -> bool:
+        """Return whether only its timeline constrains this fact's end (so it may stretch)."""
+        token = c.problem_token
+        assert token is not None
+        if token.end.upper is not None and token.end.upper < self.horizon:
+            return False
+        if self._own_bounds(c)[1] < self.span:
+            return False
+        if any(token.id in (r.source, r.target) for r in self.problem.relations):
+            return False
+        return not any(c.index in other.merge_targets for other in self.candidates)
+
+    def add_compaction(self) -> None:
+        """Shrink containers to the hull of what they contain (see planner.solve.compaction)."""
+        hulls = find_hulls(
+            self.domain,
+            self.problem,
+            self.candidates,
+            least=self.result.least,
+            gaps=self.result.gaps,
+            free_facts=self.result.free_facts,
+            span=self.span,
+        )
+        model = self.model
+        for hull in hulls:
+            entry = self.vars[hull.candidate]
+            for k, terms in hull.starts.items():
+                literal = entry.fresh if k is None else entry.rules[k]
+                if terms:
+                    low = model.new_int_var(
+                        self.origin - self.span, self.horizon, f"hs{hull.candidate}_{k}"
+                    )
+                    model.add_min_equality(
+                        low, [self._point(t.candidate, t.point) + t.offset for t in terms]
+                    )
+                    model.add(entry.start == low).only_enforce_if(literal)
+                ends = hull.ends[k]
+                if ends:
+                    high = model.new_int_var(
+                        self.origin, self.horizon + self.span, f"he{hull.candidate}_{k}"
+                    )
+                    model.add_max_equality(
+                        high, [self._point(t.candidate, t.point) + t.offset for t in ends]
+                    )
+                    model.add(entry.end == high).only_enforce_if(literal)
+        self.result.compacted = len(hulls)
+
+    # -- measures --------------------------------------------------------------------------
+
+    def add_makespan(self) -> None:
+        for c, entry in zip(self.candidates, self.vars, strict=True):
+            if c.kind is not TokenKind.FACT:
+                self.model.add(self.result.makespan >= entry.end).only_enforce_if(entry.fresh)
+
+    def add_risk(self) -> None:
+        annotations = self.domain.annotations
+        weights: dict[tuple[str, str, str, str], float] = {}
+        for entry in annotations.risks:
+            key = (
+                entry.human.component,
+                entry.human.value,
+                entry.robot.component,
+                entry.robot.value,
+            )
+            weights[key] = weights.get(key, 0.0) + entry.risk
+        humans = {a.component for a in annotations.agent_timeline(AgentKind.HUMAN)}
+        robots = {a.component for a in annotations.agent_timeline(AgentKind.ROBOT)}
+        people = [c for c in self.candidates if c.component in humans and c.can_be_fresh]
+        machines = [c for c in self.candidates if c.component in robots and c.can_be_fresh]
+        model = self.model
+        for h in people:
+            for r in machines:
+                weight = weights.get((h.component, h.value, r.component, r.value), 0.0)
+                scaled = round(weight * RISK_SCALE)
+                if scaled <= 0 or h.excludes(r):
+                    continue
+                vh, vr = self.vars[h.index], self.vars[r.index]
+                overlap = model.new_bool_var(f"ov{h.index}_{r.index}")
+                human_first = model.new_bool_var(f"hb{h.index}_{r.index}")
+                model.add_implication(overlap, vh.fresh)
+                model.add_implication(overlap, vr.fresh)
+                guard = [vh.fresh, vr.fresh, overlap.negated()]
+                model.add(vh.end <= vr.start).only_enforce_if([*guard, human_first])
+                model.add(vr.end <= vh.start).only_enforce_if([*guard, human_first.negated()])
+                self.result.risk_terms.append((scaled, overlap))
+                self.result.risk_pairs.append((h.index, r.index))
+        terms = self.result.risk_terms
+        total = model.new_int_var(0, sum(w for w, _ in terms), "risk")
+        model.add(
+            total == cp_model.LinearExpr.weighted_sum([x for _, x in terms], [w for w, _ in terms])
+        )
+        self.result.risk_total = total
+
+    def add_loads(self) -> None:
+        model = self.model
+        for agent in self.domain.annotations.agents:
+            terms: list[Expr] = []
+            for c in self.candidates:
+                if c.component != agent.component or not c.can_be_fresh:
+                    continue
+                entry = self.vars[c.index]
+                if isinstance(entry.duration, int):
+                    terms.append(entry.duration * entry.fresh)
+                else:
+                    busy = model.new_int_var(0, self.span, f"busy{c.index}")
+                    model.add(busy == entry.duration).only_enforce_if(entry.fresh)
+                    model.add(busy == 0).only_enforce_if(entry.fresh.negated())
+                    terms.append(busy)
+            self.result.loads[agent.component] = cp_model.LinearExpr.sum(terms)

@@ -1,0 +1,196 @@
+"""Plans respect PLATINUm's semantics: unary timelines, unification, markers, windows, horizon."""
+
+from __future__ import annotations
+
+from planner.domain.model import Bounds, RelationKind, TimelineRole, TokenMarker
+from planner.domain.plan import PlanStatus, TokenKind
+from planner.solve import SolveOptions, solve
+from planner.validate import validate_plan
+from tests.planner.builders import (
+    U,
+    agent,
+    build,
+    fact,
+    free_timeline,
+    functional,
+    goal,
+    position,
+    rel,
+    rule,
+    spec,
+)
+
+K = RelationKind
+FAST = SolveOptions(time_limit=10)
+
+
+def _two_tasks(
+    marker: tuple[TokenMarker, ...] = (), *, with_fact: bool = True, second: str = "W"
+) -> tuple:
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"a": (3, 3), "b": (4, 4)})
+    robot = agent("R", {"b": (4, 4)})
+    other = worker if second == "W" else robot
+    place = position("P")
+    rules = [
+        rule(
+            goal_sv,
+            "g",
+            [
+                spec("x", worker, "a"),
+                spec("y", other, "b"),
+                spec("p", place, "Busy", *marker),
+                spec("q", place, "Busy", *marker),
+            ],
+            [rel(K.CONTAINS, None, "x"), rel(K.DURING, "x", "p"), rel(K.DURING, "y", "q")],
+        )
+    ]
+    tokens = [goal("g0", goal_sv, "g")]
+    if with_fact:
+        tokens = [fact("f0", worker, "Idle"), fact("f1", place, "Free"), *tokens]
+    svs = [goal_sv, worker, place] if second == "W" else [goal_sv, worker, robot, place]
+    return build(svs, rules, tokens)
+
+
+def test_one_agent_does_one_thing_at_a_time_with_idle_between() -> None:
+    domain, problem = _two_tasks()
+    plan = solve(domain, problem, options=FAST)
+    assert plan.status is PlanStatus.OPTIMAL
+    worker = [t for t in plan.timeline("W").tokens]
+    assert [t.value for t in worker] == ["Idle", "a", "Idle", "b"] or [t.value for t in worker] == [
+        "Idle",
+        "b",
+        "Idle",
+        "a",
+    ]
+    # the initial fact lasts ≥ 1, each task is followed by Idle ≥ 1: 1 + 3 + 1 + 4
+    assert plan.metrics.makespan == 9
+    assert worker[0].kind is TokenKind.FACT
+    assert validate_plan(domain, problem, plan).valid
+
+
+def test_busy_tokens_unify_when_allowed_so_both_tasks_share_the_position() -> None:
+    # worker and robot work in parallel at one position only if one Busy token holds both
+    domain, problem = _two_tasks(second="R")
+    plan = solve(domain, problem, options=FAST)
+    assert plan.metrics.makespan == 5  # Free ≥ 1, then both tasks at once
+    busy = [t for t in plan.timeline("P").tokens if t.value == "Busy"]
+    assert len(busy) == 1
+    assert len(busy[0].unified) == 1  # the second requirement is satisfied by the same token
+    assert {busy[0].origin.spec, busy[0].unified[0].spec} == {"p", "q"}  # type: ignore[union-attr]
+
+
+def test_force_expansion_gives_each_task_its_own_busy_token() -> None:
+    domain, problem = _two_tasks((TokenMarker.FORCE_EXPANSION,), second="R")
+    plan = solve(domain, problem, options=FAST)
+    assert plan.metrics.makespan == 9  # the tasks take turns at the position: 1 + 3 + 1 + 4
+    busy = [t for t in plan.timeline("P").tokens if t.value == "Busy"]
+    assert len(busy) == 2 and all(not t.unified for t in busy)
+    free = [t for t in plan.timeline("P").tokens if t.value == "Free" and t.kind is TokenKind.FILL]
+    assert len(free) == 1  # Busy → Free → Busy
+    assert validate_plan(domain, problem, plan).valid
+
+
+def test_force_unification_needs_an_existing_token() -> None:
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"a": (3, 3)})
+    place = position("P")
+    rules = [
+        rule(
+            goal_sv,
+            "g",
+            [spec("x", worker, "a"), spec("p", place, "Busy", TokenMarker.FORCE_UNIFICATION)],
+            [rel(K.DURING, "x", "p")],
+        )
+    ]
+    busy_fact = fact("f1", place, "Busy")
+    domain, problem = build([goal_sv, worker, place], rules, [busy_fact, goal("g0", goal_sv, "g")])
+    plan = solve(domain, problem, options=FAST)
+    assert plan.status is PlanStatus.OPTIMAL
+    assert plan.token("f1").unified[0].spec == "p"
+    assert validate_plan(domain, problem, plan).valid
+    without = build([goal_sv, worker, place], rules, [goal("g0", goal_sv, "g")])
+    assert solve(*without, options=FAST).status is PlanStatus.INFEASIBLE
+
+
+def test_functional_tokens_may_overlap() -> None:
+    goal_sv = functional("Goal", ["g", "h"])
+    worker = agent("W", {"a": (5, 5), "b": (5, 5)})
+    robot = agent("R", {"c": (5, 5)})
+    rules = [
+        rule(goal_sv, "g", [spec("x", worker, "a")], [rel(K.CONTAINS, None, "x")]),
+        rule(goal_sv, "h", [spec("x", robot, "c")], [rel(K.CONTAINS, None, "x")]),
+    ]
+    domain, problem = build(
+        [goal_sv, worker, robot], rules, [goal("g0", goal_sv, "g"), goal("g1", goal_sv, "h")]
+    )
+    plan = solve(domain, problem, options=FAST)
+    g0, g1 = plan.token("g0"), plan.token("g1")
+    assert g0.scheduled_start < g1.scheduled_end and g1.scheduled_start < g0.scheduled_end
+    assert plan.metrics.makespan == 5
+
+
+def test_goal_windows_and_the_horizon_are_respected() -> None:
+    goal_sv = functional("Goal", ["g"])
+    worker = free_timeline("W", {"a": (4, 4)})
+    rules = [rule(goal_sv, "g", [spec("x", worker, "a")], [rel(K.EQUALS, None, "x")])]
+    domain, problem = build(
+        [goal_sv, worker], rules, [goal("g0", goal_sv, "g", start=Bounds(10, 20))], horizon=30
+    )
+    plan = solve(domain, problem, options=FAST)
+    assert plan.token("g0").scheduled_start == 10
+    assert plan.token("g0").start == Bounds(10, 20)  # the plan keeps its window
+    late = build(
+        [goal_sv, worker], rules, [goal("g0", goal_sv, "g", start=Bounds(28, 30))], horizon=30
+    )
+    assert solve(*late, options=FAST).status is PlanStatus.INFEASIBLE
+
+
+def test_alternatives_pick_exactly_one_rule() -> None:
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"slow": (9, 9)})
+    robot = agent("R", {"fast": (4, 4)})
+    rules = [
+        rule(goal_sv, "g", [spec("x", worker, "slow")], [rel(K.CONTAINS, None, "x")]),
+        rule(goal_sv, "g", [spec("x", robot, "fast")], [rel(K.CONTAINS, None, "x")]),
+    ]
+    domain, problem = build([goal_sv, worker, robot], rules, [goal("g0", goal_sv, "g")])
+    plan = solve(domain, problem, options=FAST)
+    assert plan.token("g0").rule == "Goal.g#1"
+    assert [t.value for t in plan.tokens() if t.kind is TokenKind.REQUIRED] == ["fast"]
+
+
+def test_external_timeline_tokens_must_unify_with_facts() -> None:
+    goal_sv = functional("Goal", ["g"])
+    world = free_timeline("Env", {"sunny": (1, None)}, role=TimelineRole.EXTERNAL)
+    worker = agent("W", {"a": (2, 2)})
+    rules = [
+        rule(
+            goal_sv,
+            "g",
+            [spec("x", worker, "a"), spec("w", world, "sunny")],
+            [rel(K.DURING, "x", "w")],
+        )
+    ]
+    observed = fact("f0", world, "sunny", end=Bounds(0, 50))
+    domain, problem = build([goal_sv, world, worker], rules, [observed, goal("g0", goal_sv, "g")])
+    plan = solve(domain, problem, options=FAST)
+    assert plan.status is PlanStatus.OPTIMAL
+    assert plan.token("f0").unified
+    assert solve(*build([goal_sv, world, worker], rules, [goal("g0", goal_sv, "g")])).status is (
+        PlanStatus.INFEASIBLE
+    )
+
+
+def test_contingent_durations_become_contingent_links_at_their_full_bounds() -> None:
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"a": (4, 12)}, controllability=U, nominal={"a": 8})
+    rules = [rule(goal_sv, "g", [spec("x", worker, "a")], [rel(K.CONTAINS, None, "x")])]
+    domain, problem = build([goal_sv, worker], rules, [goal("g0", goal_sv, "g")])
+    plan = solve(domain, problem, options=FAST)
+    token = next(t for t in plan.tokens() if t.value == "a")
+    assert token.scheduled_end - token.scheduled_start == 8  # nominal in the schedule
+    assert plan.network is not None
+    (link,) = plan.network.contingent
+    assert (link.lower, link.upper, link.token) == (4, 12, token.id)
+    assert plan.metrics.makespan == 8 and plan.metrics.worst_case_makespan == 12
