@@ -2,9 +2,8 @@
 
 Synthesis needs four things from a plan's network: whether it is consistent, each time point's
 window, the earliest schedule for given contingent durations, and the controllability guarantee.
-Until `planner.temporal` (STNU, strong / dynamic / pseudo controllability) is available this
-module answers with its own shortest paths and checks pseudo-controllability only, and says so:
-it never claims a guarantee it did not check.
+Windows and schedules are single-source shortest paths from the origin (cheap, sparse); the
+guarantee comes from `planner.temporal`: strong, then dynamic (Morris), then pseudo.
 """
 
 from __future__ import annotations
@@ -17,9 +16,15 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import NegativeCycleError, shortest_path
 
 from planner.domain.plan import Guarantee, PlanNetwork
+from planner.temporal import (
+    TemporalNetwork,
+    check_dynamic_controllability,
+    check_pseudo_controllability,
+    check_strong_controllability,
+)
 
-#: Whether this module checks dynamic controllability (False until planner.temporal is wired in).
-DYNAMIC_CHECKS = False
+#: Whether this module checks dynamic controllability (it does, through planner.temporal).
+DYNAMIC_CHECKS = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,25 +110,31 @@ def earliest_times(network: PlanNetwork, fixed: Mapping[str, int]) -> dict[str, 
     return {name: int(-backward[0][i]) for name, i in index.items()}
 
 
-def check_guarantee(network: PlanNetwork) -> GuaranteeResult:
-    """Return the strongest controllability guarantee this module can check for `network`."""
-    index, edges = _edges(network)
-    matrix = _distances(len(network.timepoints), edges)
-    if matrix is None:
-        return GuaranteeResult(Guarantee.NONE, False, "the temporal network is inconsistent")
+def to_temporal_network(network: PlanNetwork) -> TemporalNetwork:
+    """Return the plan's network as a `planner.temporal` STNU."""
+    net = TemporalNetwork(network.timepoints)
+    for c in network.constraints:
+        net.add_constraint(c.source, c.target, c.lower, c.upper)
     for link in network.contingent:
-        s, e = index[link.source], index[link.target]
-        latest, earliest = matrix[s][e], -matrix[e][s]
-        if latest < link.upper or earliest > link.lower:
-            return GuaranteeResult(
-                Guarantee.NONE,
-                False,
-                f"the contingent duration of token {link.token} [{link.lower}, {link.upper}] is "
-                f"squeezed to [{int(earliest)}, {int(latest)}] by the other constraints",
-            )
-    return GuaranteeResult(
-        Guarantee.PSEUDO,
-        False,
-        "no contingent duration is squeezed; strong and dynamic controllability were not "
-        "checked (planner.temporal is not available)",
-    )
+        net.add_contingent(link.source, link.target, link.lower, link.upper)
+    return net
+
+
+def check_guarantee(network: PlanNetwork) -> GuaranteeResult:
+    """Return the strongest controllability guarantee of `network`, strong first.
+
+    The reason says why no stronger guarantee holds (each failed check's own explanation).
+    """
+    net = to_temporal_network(network)
+    strong = check_strong_controllability(net)
+    if strong.controllable:
+        return GuaranteeResult(Guarantee.STRONG, True, strong.explanation)
+    dynamic = check_dynamic_controllability(net)
+    if dynamic.controllable:
+        return GuaranteeResult(
+            Guarantee.DYNAMIC, True, f"{dynamic.explanation}; {strong.explanation}"
+        )
+    pseudo = check_pseudo_controllability(net)
+    if pseudo.controllable:
+        return GuaranteeResult(Guarantee.PSEUDO, True, dynamic.explanation)
+    return GuaranteeResult(Guarantee.NONE, True, pseudo.explanation)

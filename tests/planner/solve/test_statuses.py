@@ -166,3 +166,22 @@ def test_an_uncontrollable_choice_is_repaired_with_worst_case_durations() -> Non
     assert any("repaired" in note for note in plan.notes)
     unrepaired = solve(domain, problem, options=SolveOptions(repair=False))
     assert unrepaired.status is PlanStatus.NOT_CONTROLLABLE
+
+
+def test_a_hand_over_needs_reaction_so_the_guarantee_is_dynamic_not_strong() -> None:
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"give": (3, 9)}, controllability=U, nominal={"give": 5})
+    robot = agent("R", {"take": (2, 2)})
+    rules = [
+        rule(
+            goal_sv,
+            "g",
+            [spec("x", worker, "give"), spec("y", robot, "take")],
+            [rel(K.BEFORE, "x", "y", (0, 3))],  # the robot takes over within 3 of the end
+        )
+    ]
+    domain, problem = build([goal_sv, worker, robot], rules, [goal("g0", goal_sv, "g")])
+    plan = solve(domain, problem)
+    assert plan.status is PlanStatus.OPTIMAL
+    assert plan.guarantee is Guarantee.DYNAMIC
+    assert "not strongly controllable" in plan.guarantee_reason
