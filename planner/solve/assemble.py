@@ -241,7 +241,7 @@ def plan_risk(domain: Domain, planned: list[PlanToken]) -> float:
             overlap = h.scheduled_start < r.scheduled_end and r.scheduled_start < h.scheduled_end
             if weight and overlap:
                 total += weight
-    return total
+    return round(total, 6)
 
 
 def _idle(

@@ -485,7 +485,7 @@ class _Builder:
         for agent in self.domain.annotations.agents:
             terms: list[Expr] = []
             for c in self.candidates:
-                if c.component != agent.component or not c.can_be_fresh:
+                if c.component != agent.component or not c.can_be_fresh or c.kind is TokenKind.FACT:
                     continue
                 entry = self.vars[c.index]
                 if isinstance(entry.duration, int):
