@@ -1,0 +1,258 @@
+"""`soho plan …`: solve a domain and problem into a plan, or check a plan with the validator.
+
+    soho plan DOMAIN [--problem P] [--objective makespan|robust|risk|balance|pareto]
+              [--time-limit S] [--seed N] [-o plan.json] [--gantt FILE]
+    soho plan check DOMAIN PLAN [--problem P]
+
+DOMAIN is our JSON (`.json`) or PLATINUm DDL (`.ddl`); the problem (`.json` or `.pdl`) comes from
+`--problem`, or else from a file beside the domain with the same name and `.pdl` or
+`.problem.json`. Progress (time, incumbent, bound) goes to stderr during the solve, the plan's
+JSON to `-o` (stdout without it). Exit codes: `plan` 0 when it found a plan it can stand behind
+(optimal or feasible), 1 when not (infeasible, timeout, unsupported, not controllable: the JSON
+says why); `check` 0 valid, 1 violations; both 2 on an input error (the message names the file).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, TextIO
+
+if TYPE_CHECKING:
+    from planner.domain.model import Domain, Problem
+
+EXIT_OK = 0
+EXIT_NO_PLAN = 1
+EXIT_VIOLATIONS = 1
+EXIT_INPUT_ERROR = 2
+
+USAGE = (
+    "soho plan DOMAIN [--problem P] [--objective {makespan,robust,risk,balance,pareto}]\n"
+    "                 [--time-limit S] [--seed N] [--workers N] [-o PLAN.json] [--gantt FILE]\n"
+    "       soho plan check DOMAIN PLAN [--problem P]"
+)
+OBJECTIVES = ("makespan", "robust", "risk", "balance", "pareto")
+
+
+def add_plan_commands(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add `plan` (and its `plan check` form) to a command line's subcommands."""
+    parser = subparsers.add_parser(
+        "plan",
+        help="solve a planning domain and problem into a flexible plan, or check a plan",
+        usage=USAGE,
+        description="Solve a planning domain and problem into a flexible plan (the problem comes "
+        "from --problem, or from DOMAIN's .pdl / .problem.json sibling), or check a plan with "
+        "the independent validator.",
+        epilog="exit codes: plan 0 with an optimal or feasible plan, 1 without one (infeasible, "
+        "timeout, unsupported, not controllable); check 0 valid, 1 violations; 2 input error",
+    )
+    configure_parser(parser)
+
+
+def configure_parser(parser: argparse.ArgumentParser) -> None:
+    """Give `parser` the arguments of `soho plan` and its handler."""
+    parser.add_argument(
+        "target", metavar="DOMAIN", help="domain file (.json or .ddl), or the word check"
+    )
+    parser.add_argument("rest", nargs="*", metavar="PLAN", help="with check: DOMAIN PLAN")
+    parser.add_argument("-p", "--problem", type=Path, help="problem file (.json or .pdl)")
+    parser.add_argument(
+        "--objective",
+        choices=OBJECTIVES,
+        default="makespan",
+        help="makespan (nominal cycle time, the default), robust (worst-case cycle time), risk "
+        "(least collision risk, then cycle time), balance (even busy time, then cycle time), "
+        "pareto (cycle time vs risk front)",
+    )
+    parser.add_argument(
+        "--time-limit", type=float, default=10.0, metavar="S", help="seconds (default 10)"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="solver seed (default 0)")
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        help="solver threads; 1 (the default) is reproducible, more race and may be faster",
+    )
+    parser.add_argument("-o", "--output", type=Path, metavar="PLAN.json", help="write the plan")
+    parser.add_argument(
+        "--gantt", type=Path, metavar="FILE", help="write a Gantt chart (.svg, .png or .html)"
+    )
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
+    parser.set_defaults(handler=run_plan_command)
+
+
+class _Progress:
+    """Print the first incumbent of each stage, then a line at most every half second."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self.stream = stream
+        self.last_print = -1.0
+        self.stages: set[str] = set()
+
+    def __call__(self, report: object) -> None:
+        from planner.solve import Progress
+
+        assert isinstance(report, Progress)
+        first = report.objective is not None and report.stage not in self.stages
+        if not first and report.seconds - self.last_print < 0.5:
+            return
+        if report.objective is not None:
+            self.stages.add(report.stage)
+        self.last_print = report.seconds
+        incumbent = "-" if report.objective is None else f"{report.objective:g}"
+        gap = ""
+        if report.objective:
+            gap = f"  gap {max(0.0, (report.objective - report.bound) / abs(report.objective)):.1%}"
+        print(
+            f"[{report.seconds:7.2f} s] {report.stage}: incumbent {incumbent}  "
+            f"bound {report.bound:g}{gap}",
+            file=self.stream,
+            flush=True,
+        )
+
+
+def _problem_path(domain: Path, given: Path | None) -> Path:
+    from planner.domain import DomainError
+
+    if given is not None:
+        return given
+    for candidate in (domain.with_suffix(".pdl"), domain.with_suffix(".problem.json")):
+        if candidate.is_file():
+            return candidate
+    raise DomainError(
+        f"{domain}: no problem given; pass --problem FILE (.json or .pdl), or put "
+        f"{domain.with_suffix('.pdl').name} beside the domain"
+    )
+
+
+def _read_inputs(domain_path: Path, problem_path: Path | None) -> tuple[Domain, Problem]:
+    from planner.domain import read_domain_file, read_problem_file
+
+    domain = read_domain_file(domain_path)
+    problem = read_problem_file(_problem_path(domain_path, problem_path), domain)
+    return domain, problem
+
+
+def run_plan_command(args: argparse.Namespace) -> int:
+    """Run `soho plan` or `soho plan check`; return the exit code."""
+    from planner.domain import DomainError
+    from planner.errors import PlannerError
+
+    try:
+        if args.target == "check":
+            if len(args.rest) != 2:
+                raise PlannerError("usage: soho plan check DOMAIN PLAN [--problem P]")
+            return _check(Path(args.rest[0]), Path(args.rest[1]), args.problem)
+        if args.rest:
+            raise PlannerError(
+                f"unexpected arguments {' '.join(args.rest)}: soho plan takes one DOMAIN "
+                "(use --problem for the problem, -o for the plan file)"
+            )
+        return _solve(args)
+    except (DomainError, PlannerError) as error:
+        print(f"soho: error: {error}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
+    except OSError as error:
+        where = f"{error.filename}: " if error.filename else ""
+        print(f"soho: error: {where}{error.strerror or error}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
+
+
+def _solve(args: argparse.Namespace) -> int:
+    from planner.domain.plan import PlanStatus
+    from planner.gantt import write_gantt
+    from planner.solve import (
+        Lexicographic,
+        Objective,
+        ObjectiveSpec,
+        SolveOptions,
+        solve,
+        solve_pareto,
+    )
+
+    domain, problem = _read_inputs(Path(args.target), args.problem)
+    options = SolveOptions(
+        time_limit=args.time_limit,
+        seed=args.seed,
+        workers=args.workers,
+        deterministic=args.workers == 1,
+    )
+    progress = None if args.quiet else _Progress(sys.stderr)
+    started = time.perf_counter()
+    if args.objective == "pareto":
+        front = solve_pareto(domain, problem, options=options, progress=progress)
+        _emit(front.to_json(), args.output)
+        for point in front.points:
+            print(
+                f"  makespan {point.makespan:6d}  risk {point.risk:8.3f}  "
+                f"{'proven' if point.proven else 'bounded'}  {point.plan.status.value}",
+                file=sys.stderr,
+            )
+        if args.gantt is not None and front.points and front.points[0].plan.status.has_plan:
+            write_gantt(front.points[0].plan, args.gantt, domain=domain)
+        usable = any(
+            p.plan.status in (PlanStatus.OPTIMAL, PlanStatus.FEASIBLE) for p in front.points
+        )
+        return EXIT_OK if usable else EXIT_NO_PLAN
+    objectives: dict[str, ObjectiveSpec] = {
+        "makespan": Objective.makespan(),
+        "robust": Objective.robust(),
+        "risk": Lexicographic((Objective.risk(), Objective.makespan())),
+        "balance": Lexicographic((Objective.idle_balance(), Objective.makespan())),
+    }
+    objective = objectives[args.objective]
+    plan = solve(domain, problem, objective=objective, options=options, progress=progress)
+    _emit(plan.to_json(), args.output)
+    metrics = plan.metrics
+    print(
+        f"soho plan: {plan.status.value} in {time.perf_counter() - started:.2f} s; guarantee "
+        f"{plan.guarantee.value}; makespan {metrics.makespan} (worst case "
+        f"{metrics.worst_case_makespan}); risk {metrics.risk:g}; bound {metrics.bound}; "
+        f"gap {metrics.gap}",
+        file=sys.stderr,
+    )
+    for element in plan.unsupported:
+        print(f"  unsupported: {element.element}: {element.reason}", file=sys.stderr)
+    if plan.status is PlanStatus.NOT_CONTROLLABLE:
+        print(f"  not controllable: {plan.guarantee_reason}", file=sys.stderr)
+    if args.gantt is not None and plan.status.has_plan:
+        write_gantt(plan, args.gantt, domain=domain)
+    return EXIT_OK if plan.status in (PlanStatus.OPTIMAL, PlanStatus.FEASIBLE) else EXIT_NO_PLAN
+
+
+def _emit(text: str, path: Path | None) -> None:
+    if path is None:
+        sys.stdout.write(text)
+    else:
+        path.write_text(text, encoding="utf-8")
+
+
+def _check(domain_path: Path, plan_path: Path, problem_path: Path | None) -> int:
+    from planner.domain.plan import read_plan_file
+    from planner.validate import validate_plan
+
+    domain, problem = _read_inputs(domain_path, problem_path)
+    plan = read_plan_file(plan_path)
+    report = validate_plan(domain, problem, plan)
+    for violation in report.violations:
+        print(f"{plan_path}: {violation}", file=sys.stdout)
+    print(f"soho plan check: {plan_path}: {report.summary()}", file=sys.stderr)
+    return EXIT_OK if report.valid else EXIT_VIOLATIONS
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run `plan …` on its own (python -m planner.cli plan …), for tests and scripts."""
+    parser = argparse.ArgumentParser(prog="soho")
+    subparsers = parser.add_subparsers(dest="command", required=True)
+    add_plan_commands(subparsers)
+    args = parser.parse_args(argv)
+    code: int = args.handler(args)
+    return code
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
