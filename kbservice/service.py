@@ -15,10 +15,13 @@ from kbservice.auth import LoginThrottle, TokenStore, UserStore
 from kbservice.auth.demo import DemoWorker, create_demo_users, demo_users_banner
 from kbservice.auth.policy import Guard
 from kbservice.cell.knowledge import CellKnowledgeBase, LoadState, UploadOutcome
+from kbservice.cell.planning import Planning
+from kbservice.cell.plans import PlanBook
 from kbservice.errors import InvalidOntologyError
 from kbservice.settings import Settings
 from kbservice.store.audit import AuditLog
 from kbservice.store.database import Database
+from kbservice.store.plans import PlanStore
 
 _LOG = logging.getLogger(__name__)
 
@@ -53,6 +56,8 @@ class CellService:
         self.audit = AuditLog(self.database)
         self.guard = Guard(self.audit)
         self.knowledge = CellKnowledgeBase(settings)
+        self.planning = Planning(self.knowledge, time_limit_s=settings.planner_time_limit_s)
+        self.plans = PlanBook(self.planning, PlanStore(self.database))
         self._started = threading.Event()
         self._ready = threading.Event()
         self._loader: threading.Thread | None = None

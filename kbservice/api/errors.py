@@ -17,6 +17,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+import compiler
 import soho
 from kbservice.api.schemas.common import ErrorBody
 from kbservice.errors import RateLimitedError, ServiceError, UnauthorizedError
@@ -157,18 +158,18 @@ def install_error_handlers(app: FastAPI) -> None:
     async def _domain(request: Request, error: DomainError) -> JSONResponse:
         return error_response(422, "domain-error", str(error), getattr(error, "hint", ""))
 
-    for compile_error in _compile_errors():
+    @app.exception_handler(compiler.CompileError)
+    async def _compile(request: Request, error: compiler.CompileError) -> JSONResponse:
+        code = "compile-" + _kebab(type(error).__name__.removesuffix("Error"))
+        return error_response(422, code, error.reason, error.hint, extra={"iris": list(error.iris)})
 
-        @app.exception_handler(compile_error)
-        async def _compile(request: Request, error: Exception) -> JSONResponse:
-            code = "compile-" + _kebab(type(error).__name__.removesuffix("Error"))
-            return error_response(
-                422,
-                code,
-                getattr(error, "reason", str(error)),
-                getattr(error, "hint", ""),
-                extra={"iris": list(getattr(error, "iris", ()))},
-            )
+    from planner.errors import PlannerError
+
+    @app.exception_handler(PlannerError)
+    async def _planner(request: Request, error: PlannerError) -> JSONResponse:
+        return error_response(
+            422, "planner-error", str(error), "see the detail; GET /api/docs describes the request"
+        )
 
     @app.exception_handler(Exception)
     async def _other(request: Request, error: Exception) -> JSONResponse:
@@ -181,10 +182,3 @@ def install_error_handlers(app: FastAPI) -> None:
             f"an internal error occurred (incident {incident})",
             "this is a bug in soho-cell; report it with the incident id from the server log",
         )
-
-
-def _compile_errors() -> list[type[Exception]]:
-    import importlib
-
-    error = getattr(importlib.import_module("compiler"), "CompileError", None)
-    return [error] if isinstance(error, type) and issubclass(error, Exception) else []

@@ -115,6 +115,10 @@ MIGRATIONS: tuple[str, ...] = (
     );
     CREATE UNIQUE INDEX feedback_once ON feedback(task_id, report);
     """,
+    """
+    ALTER TABLE plans ADD COLUMN trace_json TEXT NOT NULL DEFAULT '';
+    ALTER TABLE plans ADD COLUMN objective TEXT NOT NULL DEFAULT 'makespan';
+    """,
 )
 
 

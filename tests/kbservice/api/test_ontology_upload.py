@@ -53,7 +53,7 @@ def test_an_unreadable_file_is_422_at_the_load_stage(upload_cell: Cell) -> None:
 
 
 def test_a_file_that_does_not_validate_is_422_with_the_violations(upload_cell: Cell) -> None:
-    broken = MINI.replace(' ; soho:hasDuration "12.5"^^xsd:decimal .', " .")
+    broken = MINI.replace(' ; soho:hasDuration "12.5"^^xsd:decimal ;', " ;")
     assert broken != MINI
     response = _upload(upload_cell, broken, filename="no_duration.ttl")
     body = _error(response, 422, "invalid-ontology")  # type: ignore[arg-type]

@@ -11,6 +11,10 @@ from tests.kbservice.support import Cell
 #: Clients generate code from these ids: renaming one is a breaking change.
 STABLE_OPERATION_IDS = {
     "change_password",
+    "compile",
+    "create_plan",
+    "get_plan",
+    "get_plan_gantt",
     "get_agent",
     "get_function",
     "get_goal",

@@ -38,6 +38,7 @@ def fuzzed_cell(tmp_path_factory: pytest.TempPathFactory, service_cache: Path) -
         service_cache,
         login_attempts_per_minute=10_000,
         login_max_failures=10_000,
+        planner_time_limit_s=2,
     )
     with start_cell(settings) as cell:
         yield cell
