@@ -131,6 +131,7 @@ class ProductionObject:
     shape: Box | None = None
     pose: Pose | None = None  # for fixed objects; movable ones take their location's pose
     grasp_offset: Vector3 | None = None
+    fixtures: tuple[Iri, ...] = ()  # working points (a pallet's nut) by soho:hasFixture
 
 
 @dataclass(frozen=True, slots=True)

@@ -371,6 +371,7 @@ def knowledge_json(knowledge: Any) -> dict[str, Any]:
                 if o.pose is None
                 else {**(_vector(o.pose.position) or {}), "yaw": o.pose.yaw},
                 "grasp_offset": _vector(o.grasp_offset),
+                "fixtures": list(o.fixtures),
             }
             for o in knowledge.objects
         ],

@@ -465,6 +465,7 @@ def _object(view: GraphView, obj: Term) -> ProductionObject:
         grasp_offset=_vector(
             view, obj, SOHO.hasGraspOffsetX, SOHO.hasGraspOffsetY, SOHO.hasGraspOffsetZ
         ),
+        fixtures=tuple(view.objects(obj, SOHO.hasFixture)),
     )
 
 
