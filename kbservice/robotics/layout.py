@@ -52,10 +52,17 @@ def _require(value: _T | None, what: str, iri: str) -> _T:
 
 @dataclass(frozen=True, slots=True)
 class RobotCatalog:
-    """The station layout and, per robot function IRI, the task the robot layer executes."""
+    """The station layout and, per function IRI, the operation it is in the robot's terms.
+
+    `tasks` holds the robot's functions (what `RobotExecutor` runs); `operations` every function,
+    the worker's too, so the simulated station can follow what the worker changes (a pallet
+    arriving, a piece taken, a nut loosened).
+    """
 
     layout: rl.StationLayout
     tasks: dict[str, rl.RobotTask]
+    operations: dict[str, rl.RobotTask]
+    pallet_moves: frozenset[str] = frozenset()  # functions that move a whole pallet
 
     def task(self, function: str) -> rl.RobotTask:
         """Return the robot task of a function IRI; LayoutMappingError if it is not a robot's."""
@@ -99,12 +106,24 @@ def robot_catalog(knowledge: CellKnowledge) -> RobotCatalog:
         worker_lane=_worker_lane(obstacles, positions, track),
         name="cell",
     )
+    operations: dict[str, rl.RobotTask] = {}
+    for function in knowledge.functions.values():
+        robot = any(p.kind is AgentKind.ROBOT for p in function.performers)
+        try:
+            operations[function.iri] = _task(function, roles, piece_of_goal)
+        except LayoutMappingError:
+            if robot:
+                raise
+            # a worker's function the robot cannot model (an inspection): no effect on its world
     tasks = {
-        f.iri: _task(f, roles, piece_of_goal)
-        for f in knowledge.functions.values()
-        if any(p.kind is AgentKind.ROBOT for p in f.performers)
+        iri: task for iri, task in operations.items()
+        if any(p.kind is AgentKind.ROBOT for p in knowledge.functions[iri].performers)
     }
-    return RobotCatalog(layout, tasks)
+    pallets = {g.workpiece for g in knowledge.goals if g.workpiece}
+    pallet_moves = frozenset(
+        iri for iri in operations if knowledge.functions[iri].target in pallets
+    )
+    return RobotCatalog(layout, tasks, operations, pallet_moves)
 
 
 def _single(knowledge: CellKnowledge, cls: str) -> ProductionObject:
@@ -224,6 +243,8 @@ def _workpieces(
                 )
             )
             name_of_piece[piece.iri] = name
+            if goal.workpiece:
+                name_of_piece.setdefault(goal.workpiece, name)  # the pallet moves carry it
     return tuple(workpieces), name_of_piece
 
 

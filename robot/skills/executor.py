@@ -173,6 +173,14 @@ class RobotExecutor:
         piece = self.layout.workpiece(workpiece).name if workpiece is not None else None
         self._apply(self.world.state.with_piece(name, piece))
 
+    def set_tight(self, location: str, tight: bool) -> None:
+        """Tell the executor the nut at `location` was tightened or loosened by someone else."""
+        name = self.layout.place(location).name
+        if tight:
+            self._tight.add(name)
+        else:
+            self._tight.discard(name)
+
     def set_worker(self, pose: AvatarPose) -> None:
         """Place the worker avatar (between tasks)."""
         self.world.set_avatar(pose)
