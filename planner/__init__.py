@@ -64,7 +64,31 @@ _EXPORTS = {
     "validate_plan": "planner.validate",
 }
 
-__all__ = sorted(_EXPORTS)
+__all__ = [
+    "DurationMode",
+    "GanttFormat",
+    "Guarantee",
+    "Lexicographic",
+    "Objective",
+    "ObjectiveKind",
+    "ParetoFront",
+    "ParetoPoint",
+    "Plan",
+    "PlanStatus",
+    "PlannerError",
+    "Progress",
+    "SolveOptions",
+    "ValidationReport",
+    "Violation",
+    "ViolationKind",
+    "read_plan_file",
+    "render_gantt",
+    "solve",
+    "solve_pareto",
+    "validate_plan",
+    "write_gantt",
+    "write_plan_file",
+]
 
 
 def __getattr__(name: str) -> Any:

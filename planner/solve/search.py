@@ -31,6 +31,7 @@ class SolveOptions:
     max_recursion: int = 2
     max_candidates: int = 50_000
     repair: bool = True
+    warmup: float = 0.1  # CP-SAT deterministic time of the single worker's warm-up phase
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,6 +151,101 @@ def add_hint(pm: PlanningModel, assignment: Assignment) -> None:
             model.add_hint(literal, value.merged_into == target)
 
 
+_OUTCOMES = {
+    cp_model.OPTIMAL: Outcome.OPTIMAL,
+    cp_model.FEASIBLE: Outcome.FEASIBLE,
+    cp_model.INFEASIBLE: Outcome.INFEASIBLE,
+}
+
+
+def _solver(options: SolveOptions, time_limit: float, subsolver: str | None) -> cp_model.CpSolver:
+    solver = cp_model.CpSolver()
+    parameters = solver.parameters
+    parameters.max_time_in_seconds = max(time_limit, 0.01)
+    parameters.random_seed = options.seed
+    parameters.num_workers = max(1, options.workers)
+    if subsolver is not None:
+        parameters.num_workers = 1
+        parameters.subsolvers.append(subsolver)
+    elif options.deterministic and options.workers > 1:
+        parameters.interleave_search = True
+    return solver
+
+
+def _solve(pm: PlanningModel, solver: cp_model.CpSolver, recorder: _Recorder) -> _Result:
+    solver.best_bound_callback = recorder.on_bound
+    status = solver.solve(pm.model, recorder)
+    if status == cp_model.MODEL_INVALID:  # pragma: no cover - a bug in the model builder
+        raise RuntimeError(f"internal error: CP-SAT rejected the model: {pm.model.validate()}")
+    outcome = _OUTCOMES.get(status, Outcome.UNKNOWN)
+    if outcome in (Outcome.OPTIMAL, Outcome.FEASIBLE):
+        return (
+            outcome,
+            read_assignment(solver, pm),
+            round(solver.objective_value),
+            solver.best_objective_bound,
+        )
+    return outcome, None, None, solver.best_objective_bound
+
+
+_Result = tuple[Outcome, "Assignment | None", "int | None", float]
+
+
+def _sequential(
+    pm: PlanningModel,
+    objective: ObjectiveExpression,
+    options: SolveOptions,
+    time_limit: float,
+    recorder: _Recorder,
+) -> _Result:
+    """Run the single-worker phases (see `run_stage`); return the best result."""
+    begun = time.perf_counter()
+
+    def remaining() -> float:
+        return time_limit - (time.perf_counter() - begun)
+
+    warmup = _solver(options, time_limit, "no_lp")
+    warmup.parameters.max_deterministic_time = options.warmup
+    best = _solve(pm, warmup, recorder)
+    if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
+        first = _solver(options, 0.4 * remaining(), "default_lp")
+        first.parameters.stop_after_first_solution = True
+        best = _merge(best, _solve(pm, first, recorder))
+    # Objective lower-bound search proves assignment-like optima fast; on models with many
+    # unification choices the LP-based search does better, so it goes first there.
+    merges = sum(len(v.merges) for v in pm.vars)
+    proofs = [("objective_lb_search", 4), ("default_lp", 2)]
+    if merges > len(pm.vars):
+        proofs.reverse()
+    for k, (subsolver, symmetry) in enumerate(proofs):
+        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01:
+            break
+        share = remaining() if k == len(proofs) - 1 else 0.5 * remaining()
+        cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
+        proof = _solver(options, share, subsolver)
+        proof.parameters.symmetry_level = symmetry
+        result = _solve(pm, proof, recorder)
+        if cap is not None:
+            cap.proto.linear.domain[-1] = 2**62  # lift the cap: later stages start afresh
+        if result[0] is Outcome.INFEASIBLE and best[1] is not None:
+            result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
+        best = _merge(best, result)
+    return best
+
+
+def _merge(best: _Result, new: _Result) -> _Result:
+    """Combine two phases: the better plan, the higher bound, the stronger verdict."""
+    outcome, assignment, value, bound = best
+    if new[1] is not None and (value is None or (new[2] is not None and new[2] <= value)):
+        assignment, value = new[1], new[2]
+    bound = max(bound, new[3]) if value is not None or new[1] is not None else new[3]
+    if new[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE):
+        outcome = new[0]
+    elif assignment is not None:
+        outcome = Outcome.FEASIBLE
+    return outcome, assignment, value, bound
+
+
 def run_stage(
     pm: PlanningModel,
     objective: ObjectiveExpression,
@@ -160,36 +256,33 @@ def run_stage(
     stage: str,
     progress: ProgressCallback | None,
 ) -> StageResult:
-    """Minimize `objective` on `pm` within `time_limit` seconds."""
+    """Minimize `objective` on `pm` within `time_limit` seconds.
+
+    With one worker the search runs in deterministic phases: a short warm-up without the LP
+    relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
+    and settles small problems), a first plan by the LP-based search if there is none yet, then
+    two proof phases capped by the best plan: objective lower-bound search (with CP-SAT's
+    symmetry reasoning in search, which identical pallets need) and the LP-based search, each
+    with half the time left. More workers run CP-SAT's own portfolio.
+    """
     pm.model.minimize(objective.expr)
-    solver = cp_model.CpSolver()
-    parameters = solver.parameters
-    parameters.max_time_in_seconds = max(time_limit, 0.01)
-    parameters.random_seed = options.seed
-    parameters.num_workers = max(1, options.workers)
-    if options.deterministic and options.workers > 1:
-        parameters.interleave_search = True
     recorder = _Recorder(objective.divisor, started, stage, progress)
-    solver.best_bound_callback = recorder.on_bound
     begun = time.perf_counter()
-    status = solver.solve(pm.model, recorder)
+    if options.workers > 1:
+        best = _solve(pm, _solver(options, time_limit, None), recorder)
+    else:
+        best = _sequential(pm, objective, options, time_limit, recorder)
+    outcome, assignment, value, bound = best
+    if outcome is Outcome.OPTIMAL and value is not None:
+        bound = value
     seconds = time.perf_counter() - begun
-    outcome = {
-        cp_model.OPTIMAL: Outcome.OPTIMAL,
-        cp_model.FEASIBLE: Outcome.FEASIBLE,
-        cp_model.INFEASIBLE: Outcome.INFEASIBLE,
-    }.get(status, Outcome.UNKNOWN)
-    if status == cp_model.MODEL_INVALID:  # pragma: no cover - a bug in the model builder
-        raise RuntimeError(f"internal error: CP-SAT rejected the model: {pm.model.validate()}")
-    has_solution = outcome in (Outcome.OPTIMAL, Outcome.FEASIBLE)
-    objective_int = round(solver.objective_value) if has_solution else None
     first = recorder.incumbents[0].seconds if recorder.incumbents else None
     return StageResult(
         outcome=outcome,
-        objective=None if objective_int is None else objective_int / objective.divisor,
-        objective_int=objective_int,
-        bound=solver.best_objective_bound / objective.divisor,
-        assignment=read_assignment(solver, pm) if has_solution else None,
+        objective=None if value is None else value / objective.divisor,
+        objective_int=value,
+        bound=bound / objective.divisor,
+        assignment=assignment,
         seconds=seconds,
         first_solution_seconds=first,
         incumbents=recorder.incumbents,
