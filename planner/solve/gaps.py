@@ -92,7 +92,7 @@ def filler_values(domain: Domain, problem: Problem, sv: StateVariable) -> frozen
 
     They are the controllable values that trigger no rule and that no rule or goal asks for:
     pure "nothing happens" states such as Idle or Free. A timeline without such a value falls
-    back to every controllable value without rules.
+    back to those its facts start in, then to every controllable value without rules.
     """
     requested = {(s.component, s.value) for rule in domain.rules for s in rule.tokens}
     requested |= {(g.component, g.value) for g in problem.goals}
@@ -102,6 +102,9 @@ def filler_values(domain: Domain, problem: Problem, sv: StateVariable) -> frozen
         if not v.controllability.contingent and not domain.rules_for(sv.component, v.name)
     ]
     fillers = [name for name in quiet if (sv.component, name) not in requested]
+    if not fillers:  # the rest state is what the timeline starts in
+        starts = {f.value for f in problem.facts if f.component == sv.component}
+        fillers = [name for name in quiet if name in starts]
     return frozenset(fillers or quiet)
 
 

@@ -194,3 +194,39 @@ def test_contingent_durations_become_contingent_links_at_their_full_bounds() -> 
     (link,) = plan.network.contingent
     assert (link.lower, link.upper, link.token) == (4, 12, token.id)
     assert plan.metrics.makespan == 8 and plan.metrics.worst_case_makespan == 12
+
+
+def test_a_required_idle_token_orders_its_timeline_with_a_circuit() -> None:
+    # a break the rule asks for is a real token of a filler value: consecutive gaps then differ
+    # from gaps through other tokens, so the timeline is ordered by successor literals
+    goal_sv = functional("Goal", ["g"])
+    worker = agent("W", {"a": (3, 3), "b": (4, 4)})
+    rules = [
+        rule(
+            goal_sv,
+            "g",
+            [spec("x", worker, "a"), spec("rest", worker, "Idle"), spec("y", worker, "b")],
+            [rel(K.MEETS, "x", "rest"), rel(K.MEETS, "rest", "y"), rel(K.CONTAINS, None, "x")],
+        )
+    ]
+    domain, problem = build(
+        [goal_sv, worker], rules, [fact("f0", worker, "Idle"), goal("g0", goal_sv, "g")]
+    )
+    from planner.solve.expansion import expand
+    from planner.solve.model import build_model
+    from planner.solve.objectives import DurationMode
+
+    model = build_model(
+        domain,
+        problem,
+        expand(domain, problem),
+        durations=DurationMode.NOMINAL,
+        with_risk=False,
+        with_loads=False,
+    )
+    assert model.circuits == ["W"]
+    plan = solve(domain, problem, options=FAST)
+    assert plan.status is PlanStatus.OPTIMAL
+    assert [t.value for t in plan.timeline("W").tokens] == ["Idle", "a", "Idle", "b"]
+    assert plan.metrics.makespan == 1 + 3 + 1 + 4
+    assert validate_plan(domain, problem, plan).valid
