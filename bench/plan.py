@@ -88,12 +88,14 @@ def _fmt(value: float | None, digits: int = 2) -> str:
     return "—" if value is None else f"{value:.{digits}f}"
 
 
-def print_table(rows: list[Row]) -> None:
-    """Print the rows as a Markdown table."""
-    print(
-        "| case | agent tokens | status | makespan | bound | gap | first plan (s) | optimum (s) |"
-    )
-    print("|---|---:|---|---:|---:|---:|---:|---:|")
+def print_table(rows: list[Row], *, header: bool = True) -> None:
+    """Print the rows as a Markdown table (without its header when `header` is false)."""
+    if header:
+        print(
+            "| case | agent tokens | status | makespan | bound | gap "
+            "| first plan (s) | optimum (s) |"
+        )
+        print("|---|---:|---|---:|---:|---:|---:|---:|")
     for r in rows:
         gap = "—" if r.gap is None else f"{100 * r.gap:.1f} %"
         print(
