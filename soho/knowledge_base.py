@@ -185,16 +185,19 @@ class KnowledgeBase:
             else:
                 from_cache = True
             if not cached.consistent:
+                files = ", ".join(
+                    str(src.path) for src in self.sources.sources if src.role.value != "tbox"
+                )
                 raise InconsistentOntologyError(
-                    f"the ontology is inconsistent ({cached.reasoner} found no model)"
+                    f"{files}: the ontology is inconsistent ({cached.reasoner} found no model)"
                     + (":" if cached.clashes else "; no direct clash was found by our checks"),
                     clashes=cached.clashes,
                     hint="remove one of the contradicting assertions (Protégé: Reasoner > Start "
                     "reasoner > Explain inconsistency shows the full justification)",
                 )
             _replace_graph(self.world, DL_GRAPH, cached.triples)
-            rules = self._apply_rules()
-            notes = list(rules.diagnostics)
+            rule_count, rule_notes = self._apply_rules()
+            notes = list(rule_notes)
             if cached.unsatisfiable_classes:
                 notes.append(
                     Diagnostic(
@@ -214,7 +217,7 @@ class KnowledgeBase:
                 seconds=time.perf_counter() - start if from_cache else cached.seconds,
             )
             self._save()
-            return ReasoningOutcome(self._reasoner, len(cached.triples), rules.count, tuple(notes))
+            return ReasoningOutcome(self._reasoner, len(cached.triples), rule_count, tuple(notes))
 
     def _source_triples(self) -> list[tuple[str, str, str | LiteralValue]]:
         graphs = self.sources.graph_iris
@@ -278,18 +281,14 @@ class KnowledgeBase:
                 ]
         return index
 
-    @dataclass(frozen=True, slots=True)
-    class _RuleCount:
-        count: int
-        diagnostics: tuple[Diagnostic, ...]
-
-    def _apply_rules(self) -> KnowledgeBase._RuleCount:
+    def _apply_rules(self) -> tuple[int, tuple[Diagnostic, ...]]:
+        """Run SOHO's rules on the reasoned graph; return how many triples they added, and notes."""
         _replace_graph(self.world, RULES_GRAPH, ())
         view = GraphView(self._effective_index())
         result = run_rules(view)
         _replace_graph(self.world, RULES_GRAPH, result.triples)
         self._invalidate()
-        return self._RuleCount(len(result.triples), result.diagnostics + tuple(_kind_notes(view)))
+        return len(result.triples), result.diagnostics + tuple(_kind_notes(view))
 
     # --- reading -------------------------------------------------------------------------
     def _invalidate(self) -> None:
