@@ -82,11 +82,22 @@ def least_durations(
     """Return static least durations given each candidate's own duration bounds."""
     least = list(lower)
     alternatives: dict[tuple[int, int], int] = {}
+    # rule instances repeat (one per pallet, per alternative): same rule, same bounds, same answer
+    cache: dict[tuple[int, tuple[tuple[int, int], ...]], tuple[int, ...] | None] = {}
+
+    def bounds_of(c: Candidate, alternative: Alternative) -> dict[int, int] | None:
+        members = list(dict.fromkeys([c.index, *alternative.children.values()]))
+        key = (id(alternative.rule), tuple((least[i], upper[i]) for i in members))
+        if key not in cache:
+            found = _rule_bounds(c, alternative, least, upper)
+            cache[key] = None if found is None else tuple(found[i] for i in members)
+        values = cache[key]
+        return None if values is None else dict(zip(members, values, strict=True))
 
     def visit(c: Candidate, *, update_children: bool) -> None:
         per_alternative = []
         for k, alternative in enumerate(c.alternatives):
-            found = _rule_bounds(c, alternative, least, upper)
+            found = bounds_of(c, alternative)
             if found is None:
                 per_alternative.append(INFEASIBLE)
                 alternatives[(c.index, k)] = INFEASIBLE

@@ -97,19 +97,21 @@ class TimelineModel:
         self._post_no_overlap(others, stretch, self._offset(firsts, others))
         for first in firsts:
             self._post_first(first, others)
+        plain: dict[tuple[str, str], bool] = {}
+        for u in values:
+            for w in values:
+                plain[(u, w)] = self.fill.gaps(u, w).is_interval(
+                    stretch, self.span
+                ) and self.fill.gaps(w, u).is_interval(stretch, self.span)
         for i, a in enumerate(others):
             for b in others[i + 1 :]:
+                scheduled = TokenKind.FACT not in (a.candidate.kind, b.candidate.kind)
+                if scheduled and plain[(a.candidate.value, b.candidate.value)]:
+                    continue  # the stretched no-overlap is exact for this pair
                 if a.candidate.excludes(b.candidate):
                     continue
                 forward = self.fill.gaps(a.candidate.value, b.candidate.value)
                 backward = self.fill.gaps(b.candidate.value, a.candidate.value)
-                scheduled = TokenKind.FACT not in (a.candidate.kind, b.candidate.kind)
-                if (
-                    scheduled
-                    and forward.is_interval(stretch, self.span)
-                    and backward.is_interval(stretch, self.span)
-                ):
-                    continue  # the stretched no-overlap is exact for this pair
                 order = self.model.new_bool_var(f"o{a.candidate.index}_{b.candidate.index}")
                 self._require(b.start - a.end, forward, [order, a.fresh, b.fresh])
                 self._require(a.start - b.end, backward, [order.negated(), a.fresh, b.fresh])
