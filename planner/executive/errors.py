@@ -1,0 +1,23 @@
+"""Errors of the executive; `ExecutiveError` is the root."""
+
+from __future__ import annotations
+
+
+class ExecutiveError(Exception):
+    """A plan the executive cannot run, or a port that broke its contract; the message says why."""
+
+
+class PlanNotExecutableError(ExecutiveError):
+    """The plan has no tokens, no temporal network, or a network no dispatcher can run."""
+
+
+class ReplanError(ExecutiveError):
+    """The state reached during execution cannot be turned into a new planning problem."""
+
+
+class LogFormatError(ExecutiveError):
+    """An execution log line that is not an event this version can read (file and line named)."""
+
+
+class SimulationStalledError(ExecutiveError):
+    """The simulated clock was asked to wait forever with nothing scheduled: nobody will answer."""

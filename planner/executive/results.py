@@ -1,0 +1,94 @@
+"""Options of the executive and what a run returns."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from enum import StrEnum
+
+from planner.domain.model import Domain
+from planner.domain.plan import Plan
+from planner.executive.events import AgentUsage, FailureKind, StopCause, SubscriberError
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ExecutiveOptions:
+    """How the executive reacts when reality leaves the plan.
+
+    `no_show_timeout_s`: a worker who has not started a requested task by then missed it.
+    `overrun_extension`: after an overrun the task is assumed to need up to this fraction of its
+    upper bound more (the remainder's bounds in the new plan).
+    `exclude_on`: failures after which the failed alternative is excluded, so another agent
+    gets the work if the domain allows one (a worker's mistake is simply redone).
+    Limits end the shift with a stated cause instead of looping: `max_overruns_per_task`,
+    `max_consecutive_no_shows` (per worker), `max_consecutive_failures` (per agent value),
+    `max_replans`. `replan_time_limit_s` is the planner's time limit for one repair.
+    """
+
+    no_show_timeout_s: float = 120.0
+    overrun_extension: float = 0.5
+    exclude_on: frozenset[FailureKind] = frozenset(
+        {FailureKind.ROBOT_FAILURE, FailureKind.CANNOT_DO, FailureKind.NO_SHOW}
+    )
+    max_overruns_per_task: int = 3
+    max_consecutive_no_shows: int = 2
+    max_consecutive_failures: int = 2
+    max_replans: int = 50
+    replan_time_limit_s: float = 5.0
+
+    def __post_init__(self) -> None:
+        if not self.no_show_timeout_s > 0:
+            raise ValueError(f"no_show_timeout_s {self.no_show_timeout_s} must be > 0 seconds")
+        if not self.overrun_extension > 0:
+            raise ValueError(f"overrun_extension {self.overrun_extension} must be > 0")
+        if not self.replan_time_limit_s > 0:
+            raise ValueError(f"replan_time_limit_s {self.replan_time_limit_s} must be > 0")
+
+
+class ExecutionStatus(StrEnum):
+    """How a shift ended."""
+
+    COMPLETED = "completed"  # every goal achieved
+    STOPPED = "stopped"  # ended early; the result's cause and reason say why
+
+
+@dataclass(frozen=True, slots=True)
+class ReplanRecord:
+    """One repair: what triggered it, how long the planner took (wall seconds), the outcome."""
+
+    version: int
+    failure: FailureKind
+    task_id: str
+    time_s: float
+    latency_s: float
+    status: str
+    notes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class ExecutionResult:
+    """The outcome of a shift.
+
+    `cycle_time_s` is from the start of the shift to its end (the last goal done, or the stop);
+    `usage` the busy and idle seconds of each agent; `replans` every repair; `final_plan` and
+    `final_domain` the last plan run and its domain, `executed` its executed time points (plan
+    units).
+    """
+
+    status: ExecutionStatus
+    cause: StopCause | None
+    reason: str
+    cycle_time_s: float
+    usage: tuple[AgentUsage, ...]
+    replans: tuple[ReplanRecord, ...]
+    tasks_completed: int
+    plan_version: int
+    final_plan: Plan
+    final_domain: Domain
+    executed: Mapping[str, float] = field(default_factory=dict)
+    subscriber_errors: tuple[SubscriberError, ...] = ()
+
+    @property
+    def completed(self) -> bool:
+        """Return whether every goal was achieved."""
+        return self.status is ExecutionStatus.COMPLETED

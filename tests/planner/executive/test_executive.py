@@ -1,0 +1,507 @@
+"""Fault injection: the executive slides within bounds, repairs beyond them, stops safely.
+
+Shifts run on the simulated clock with the station of `cells.py`, the greedy planner of
+`greedy.py` as the replanner, a simulated worker and the robot stand-in; durations are exact
+(no spread, no start delay) unless a test says otherwise, so the expected times are exact too.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+
+from planner.domain.model import Domain, Problem
+from planner.domain.plan import Plan
+from planner.executive import (
+    ExecutionEvent,
+    ExecutionLog,
+    ExecutionResult,
+    Executive,
+    ExecutiveOptions,
+    FailureKind,
+    HumanAct,
+    HumanFeedback,
+    HumanResponse,
+    HumanTaskRequest,
+    Replanned,
+    RobotBehaviour,
+    RobotFeedback,
+    RobotHalted,
+    RobotResponse,
+    RobotResult,
+    RobotTaskRequest,
+    ShiftStopped,
+    SimulatedClock,
+    SimulatedRobot,
+    SimulatedWorker,
+    StopCause,
+    TaskCompleted,
+    TaskDispatched,
+    TaskFailed,
+    TaskStarted,
+    TaskTruth,
+    WallClock,
+    WorkerBehaviour,
+    read_execution_log,
+)
+from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station
+from tests.planner.executive.greedy import greedy_plan
+
+EXACT = WorkerBehaviour(
+    truths={
+        f"{FUNCTION}place": TaskTruth(10.0, 0.0),
+        f"{FUNCTION}finish": TaskTruth(10.0, 0.0),
+        f"{FUNCTION}work-h": TaskTruth(20.0, 0.0),
+    },
+    start_delay_s=(0.0, 0.0),
+)
+
+
+def exact_robot(task: RobotTaskRequest) -> RobotResponse:
+    return RobotResponse(RobotResult.SUCCEEDED, task.expected_s, "OK")
+
+
+@dataclass
+class Shift:
+    result: ExecutionResult
+    events: list[ExecutionEvent]
+    worker: SimulatedWorker
+    robot: SimulatedRobot
+    plan: Plan
+    calls: list[str] = field(default_factory=list)
+
+    def of(self, kind: type) -> list:  # type: ignore[type-arg]
+        return [e for e in self.events if isinstance(e, kind)]
+
+
+class Recorder:
+    """Wraps the ports to record the order of every call made to them."""
+
+    def __init__(self, worker: SimulatedWorker, robot: SimulatedRobot, calls: list[str]) -> None:
+        self.worker, self.robot, self.calls = worker, robot, calls
+
+    def human(self) -> object:
+        outer = self
+
+        class Human:
+            def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+                outer.calls.append(f"human.request {task.value}")
+                outer.worker.request(task, feedback)
+
+            def cancel(self, task_id: str, *, reason: str) -> None:
+                outer.calls.append("human.cancel")
+                outer.worker.cancel(task_id, reason=reason)
+
+        return Human()
+
+    def robot_port(self) -> object:
+        outer = self
+
+        class Robot:
+            def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+                outer.calls.append(f"robot.request {task.value}")
+                outer.robot.request(task, feedback)
+
+            def cancel(self, task_id: str, *, reason: str) -> None:
+                outer.calls.append("robot.cancel")
+                outer.robot.cancel(task_id, reason=reason)
+
+            def halt(self) -> None:
+                outer.calls.append("robot.halt")
+                outer.robot.halt()
+
+        return Robot()
+
+
+def run_shift(
+    domain: Domain,
+    problem: Problem,
+    *,
+    behaviour: WorkerBehaviour = EXACT,
+    human: Callable[[HumanTaskRequest], HumanResponse | None] | None = None,
+    robot: Callable[[RobotTaskRequest], RobotResponse | None] | None = exact_robot,
+    options: ExecutiveOptions | None = None,
+    at: Callable[[Executive, SimulatedClock], None] | None = None,
+    robot_behaviour: RobotBehaviour | None = None,
+    seed: int = 0,
+    log: Path | None = None,
+) -> Shift:
+    plan = greedy_plan(domain, problem)
+    clock = SimulatedClock()
+    worker = SimulatedWorker(clock, behaviour, seed=seed, override=human)
+    stand_in = SimulatedRobot(clock, robot_behaviour, seed=seed + 1, override=robot)
+    calls: list[str] = []
+    recorder = Recorder(worker, stand_in, calls)
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=recorder.human(),  # type: ignore[arg-type]
+        robot=recorder.robot_port(),  # type: ignore[arg-type]
+        clock=clock,
+        replanner=greedy_plan,
+        options=options,
+    )
+    events: list[ExecutionEvent] = []
+    executive.bus.subscribe(events.append)
+    if log is not None:
+        executive.bus.subscribe(ExecutionLog(log))
+    if at is not None:
+        at(executive, clock)
+    result = executive.run()
+    return Shift(result, events, worker, stand_in, plan, calls)
+
+
+def first_request(
+    value: str, response: HumanResponse
+) -> Callable[[HumanTaskRequest], HumanResponse | None]:
+    """Script `response` for the first request of `value` only."""
+    done: list[bool] = []
+
+    def script(task: HumanTaskRequest) -> HumanResponse | None:
+        if task.value == value and not done:
+            done.append(True)
+            return response
+        return None
+
+    return script
+
+
+def dispatch_times(shift: Shift) -> list[tuple[str, float]]:
+    return [(e.value, e.time_s) for e in shift.of(TaskDispatched)]
+
+
+# -- within the plan's bounds --------------------------------------------------------------------
+
+
+def test_a_nominal_shift_runs_the_plan_as_scheduled_without_replanning() -> None:
+    domain, problem = station(2)
+    shift = run_shift(domain, problem)
+    assert shift.result.completed and not shift.result.replans
+    assert shift.result.cycle_time_s == shift.plan.metrics.makespan
+    tasks = [
+        t
+        for t in shift.plan.tokens()
+        if t.component in (WORKER, COBOT) and t.kind.value == "required"
+    ]
+    assert sorted(dispatch_times(shift)) == sorted(
+        (t.value, float(t.scheduled_start)) for t in tasks
+    )
+    for event in shift.of(TaskCompleted):
+        assert event.within_bounds
+    # every task: dispatched, then started (people), then completed
+    order = {e.task_id: [] for e in shift.of(TaskDispatched)}
+    for e in shift.events:
+        if isinstance(e, TaskDispatched | TaskStarted | TaskCompleted):
+            order[e.task_id].append(e.kind)
+    for task_id, kinds in order.items():
+        assert kinds[0] == "task_dispatched" and kinds[-1] == "task_completed", task_id
+    usage = {u.component: u for u in shift.result.usage}
+    assert usage[WORKER].busy_s == 40.0 and usage[WORKER].tasks == 4
+    assert usage[WORKER].idle_s == shift.result.cycle_time_s - 40.0
+
+
+def test_a_task_late_within_its_bound_slides_the_plan_without_replanning() -> None:
+    domain, problem = station(2)
+    nominal = dispatch_times(run_shift(domain, problem))
+    late = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.COMPLETE, 11.5))
+    )
+    assert late.result.completed and not late.result.replans
+    assert not late.of(TaskFailed)
+    shifted = dispatch_times(late)
+    assert shifted[0] == nominal[0]  # the late task itself started on time
+    assert [t for _, t in shifted[1:]] == [t + 1.5 for _, t in nominal[1:]]  # the rest slid 1.5 s
+    assert late.result.cycle_time_s == run_shift(domain, problem).result.cycle_time_s + 1.5
+
+
+def test_an_early_finish_is_held_until_the_plan_lower_bound() -> None:
+    domain, problem = station(1)
+    shift = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.COMPLETE, 5.0))
+    )
+    assert shift.result.completed and not shift.result.replans
+    place = shift.of(TaskCompleted)[0]
+    assert place.value == "place" and place.duration_s == 5.0 and place.within_bounds
+    next_start = shift.of(TaskDispatched)[1].time_s
+    assert next_start == pytest.approx(place.started_s + 8.0)  # the lower bound of place
+
+
+# -- beyond the plan's bounds --------------------------------------------------------------------
+
+
+def test_a_task_beyond_its_bound_triggers_a_replan_and_the_goals_are_still_done() -> None:
+    domain, problem = station(2)
+    shift = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0))
+    )
+    assert shift.result.completed
+    (failed,) = shift.of(TaskFailed)
+    assert failed.failure is FailureKind.OVERRUN and failed.value == "place"
+    assert failed.time_s == pytest.approx(1.0 + 12.0)  # dispatched at 1, upper bound 12
+    (replanned,) = shift.of(Replanned)
+    assert replanned.plan_version == 2 and failed.task_id in replanned.kept_running
+    assert replanned.latency_s >= 0 and shift.result.replans[0].latency_s == replanned.latency_s
+    # the running task was not requested again: it went on and ended at 1 + 16
+    assert [e.task_id for e in shift.of(TaskDispatched)].count(failed.task_id) == 1
+    done = next(e for e in shift.of(TaskCompleted) if e.task_id == failed.task_id)
+    assert done.time_s == 17.0 and done.duration_s == 16.0
+    assert shift.result.plan_version == 2
+
+
+def test_a_no_show_times_out_and_the_task_is_requested_again() -> None:
+    domain, problem = station(1)
+    shift = run_shift(
+        domain,
+        problem,
+        human=first_request("place", HumanResponse(HumanAct.NO_SHOW)),
+        options=ExecutiveOptions(no_show_timeout_s=30.0),
+    )
+    assert shift.result.completed
+    (failed,) = shift.of(TaskFailed)
+    assert failed.failure is FailureKind.NO_SHOW and failed.time_s == 31.0
+    assert failed.task_id in shift.worker.cancelled
+    places = [e for e in shift.of(TaskDispatched) if e.value == "place"]
+    assert len(places) == 2 and places[1].plan_version == 2 and places[1].time_s >= 31.0
+
+
+def test_an_absent_worker_stops_the_shift_with_a_stated_reason() -> None:
+    domain, problem = station(1)
+    shift = run_shift(
+        domain,
+        problem,
+        human=lambda task: HumanResponse(HumanAct.NO_SHOW),
+        options=ExecutiveOptions(no_show_timeout_s=20.0),
+    )
+    assert not shift.result.completed
+    assert shift.result.cause is StopCause.WORKER_ABSENT
+    assert "did not start 2 requested tasks in a row" in shift.result.reason
+    assert shift.calls.index("robot.halt") < len(shift.calls)
+    (stopped,) = shift.of(ShiftStopped)
+    assert stopped.cause is StopCause.WORKER_ABSENT and stopped.reason == shift.result.reason
+
+
+def test_a_robot_failure_gives_the_work_to_the_worker() -> None:
+    domain, problem = station(2)
+    failures: list[str] = []
+
+    def robot(task: RobotTaskRequest) -> RobotResponse:
+        if not failures:
+            failures.append(task.task_id)
+            return RobotResponse(RobotResult.FAILED, 6.0, "E_GRASP")
+        return exact_robot(task)
+
+    shift = run_shift(domain, problem, robot=robot)
+    assert shift.result.completed
+    (failed,) = shift.of(TaskFailed)
+    assert failed.failure is FailureKind.ROBOT_FAILURE and failed.code == "E_GRASP"
+    assert failed.robot_result is RobotResult.FAILED
+    (replanned,) = shift.of(Replanned)
+    (moved,) = replanned.reassigned
+    assert (moved.failed_component, moved.failed_value) == (COBOT, "work-r")
+    assert (moved.component, moved.value) == (WORKER, "work-h")
+    worked = [e for e in shift.of(TaskCompleted) if e.value == "work-h"]
+    assert len(worked) == 1 and worked[0].plan_version == 2
+
+
+def test_a_robot_that_keeps_failing_with_no_one_to_take_over_ends_the_shift() -> None:
+    domain, problem = station(1, human_can_work=False)
+    shift = run_shift(
+        domain, problem, robot=lambda task: RobotResponse(RobotResult.FAILED, 3.0, "E_PICK")
+    )
+    assert shift.result.cause is StopCause.TASK_ABANDONED
+    assert "work-r on Cobot failed 3 times in a row (last: E_PICK" in shift.result.reason
+    assert len(shift.result.replans) == 2
+
+
+def test_a_worker_who_cannot_do_a_task_hands_it_to_the_robot() -> None:
+    slow_robot = Durations(work_robot=(40, 45, 50))  # so the plan gives the work to the worker
+    domain, problem = station(1, slow_robot)
+    assert any(t.value == "work-h" for t in greedy_plan(domain, problem).tokens())
+    shift = run_shift(
+        domain, problem, human=first_request("work-h", HumanResponse(HumanAct.CANNOT_DO))
+    )
+    assert shift.result.completed
+    (failed,) = shift.of(TaskFailed)
+    assert failed.failure is FailureKind.CANNOT_DO
+    (moved,) = shift.of(Replanned)[0].reassigned
+    assert (moved.component, moved.value) == (COBOT, "work-r")
+
+
+def test_a_mistake_is_redone() -> None:
+    domain, problem = station(1)
+    shift = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.FAIL, 4.0))
+    )
+    assert shift.result.completed
+    assert [e.failure for e in shift.of(TaskFailed)] == [FailureKind.HUMAN_FAILURE]
+    assert [e.value for e in shift.of(TaskDispatched)].count("place") == 2
+
+
+# -- stopping ------------------------------------------------------------------------------------
+
+
+def test_a_stop_halts_the_robot_before_anything_else() -> None:
+    domain, problem = station(2)
+
+    def stop_at_15(executive: Executive, clock: SimulatedClock) -> None:
+        clock.call_at(
+            15.0, lambda: executive.request_stop("the worker pressed stop", source="anna")
+        )
+
+    shift = run_shift(domain, problem, at=stop_at_15)
+    assert shift.result.cause is StopCause.REQUESTED
+    assert shift.result.reason == "the worker pressed stop"
+    assert shift.robot.halted_at == [15.0]
+    after = shift.calls[shift.calls.index("robot.halt") :]
+    assert after[0] == "robot.halt"
+    assert "human.cancel" in after[1:] or "robot.cancel" in after[1:]
+    assert not any(c.endswith(("request place", "request finish", "request work-r")) for c in after)
+    stop_events = [e for e in shift.events if e.time_s >= 15.0]
+    assert isinstance(stop_events[0], RobotHalted) and isinstance(stop_events[-1], ShiftStopped)
+    assert shift.events[-1].source == "anna"  # type: ignore[attr-defined]
+    assert shift.result.cycle_time_s == 15.0
+
+
+def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = greedy_plan(domain, problem)
+    halted: list[str] = []
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(0.02, feedback.started, (task.task_id,)).start()
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            halted.append("human.cancel")
+
+    class Robot:
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            threading.Timer(
+                task.expected_s, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)
+            ).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            halted.append("robot.cancel")
+
+        def halt(self) -> None:
+            halted.append(f"robot.halt in {threading.current_thread().name}")
+
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=Human(),
+        robot=Robot(),
+        clock=WallClock(),
+        replanner=greedy_plan,
+    )
+    done: list[ExecutionResult] = []
+    runner = threading.Thread(target=lambda: done.append(executive.run()), name="executive")
+    runner.start()
+    threading.Timer(0.15, executive.request_stop, ("supervisor stop",), {"source": "sup"}).start()
+    runner.join(timeout=10)
+    assert done and done[0].cause is StopCause.REQUESTED
+    assert halted[0].startswith("robot.halt") and "executive" not in halted[0]
+
+
+def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = greedy_plan(domain, problem)
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    class Robot:
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            threading.Timer(
+                task.expected_s, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)
+            ).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def halt(self) -> None:
+            pass
+
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=Human(),
+        robot=Robot(),
+        clock=WallClock(),
+        replanner=greedy_plan,
+    )
+    result = executive.run()
+    assert result.completed, result.reason
+    assert plan.metrics.makespan is not None
+    assert result.cycle_time_s >= plan.metrics.makespan * 0.01 * 0.9
+
+
+# -- the log and many shifts ---------------------------------------------------------------------
+
+
+def test_the_execution_log_holds_every_event_of_the_shift(tmp_path: Path) -> None:
+    domain, problem = station(2)
+    path = tmp_path / "shift.jsonl"
+    shift = run_shift(
+        domain,
+        problem,
+        human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0)),
+        log=path,
+    )
+    assert read_execution_log(path).events == tuple(shift.events)
+    assert [e.seq for e in shift.events] == list(range(1, len(shift.events) + 1))
+
+
+@pytest.mark.slow
+def test_a_hundred_seeded_shifts_all_complete_or_stop_with_a_stated_reason() -> None:
+    outcomes = []
+    for seed in range(100):
+        domain, problem = station(1 + seed % 3)
+        behaviour = WorkerBehaviour(
+            speed=0.8 + (seed % 7) * 0.1,
+            default_cv=0.2,
+            start_delay_s=(0.0, 2.0),
+            mistake_probability=0.05,
+            no_show_probability=0.03,
+        )
+        shift = run_shift(
+            domain,
+            problem,
+            behaviour=behaviour,
+            robot=None,
+            robot_behaviour=RobotBehaviour(failure_probability=0.1),
+            seed=seed,
+            options=ExecutiveOptions(no_show_timeout_s=30.0),
+        )
+        result = shift.result
+        assert result.completed or (result.cause is not None and result.reason), seed
+        outcomes.append(result)
+    completed = sum(r.completed for r in outcomes)
+    assert completed >= 90
+    failures = Counter(r.failure for o in outcomes for r in o.replans)
+    assert set(failures) == set(FailureKind) - {FailureKind.CANNOT_DO}  # every fault happened
