@@ -71,9 +71,11 @@ from planner.executive.replan import (
 )
 from planner.executive.results import (
     ExecutionResult,
+    ExecutionSnapshot,
     ExecutionStatus,
     ExecutiveOptions,
     ReplanRecord,
+    TaskView,
 )
 from planner.executive.simulation import (
     HumanAct,
@@ -100,6 +102,7 @@ __all__ = [
     "ExecutionLog",
     "ExecutionLogContents",
     "ExecutionResult",
+    "ExecutionSnapshot",
     "ExecutionStatus",
     "Executive",
     "ExecutiveError",
@@ -150,6 +153,7 @@ __all__ = [
     "TaskRequest",
     "TaskStarted",
     "TaskTruth",
+    "TaskView",
     "TrajectoryPlanned",
     "WallClock",
     "WorkerBehaviour",

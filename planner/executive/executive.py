@@ -53,9 +53,11 @@ from planner.executive.ports import (
 from planner.executive.replan import ExecutedPrefix, FailedTask, Replanner, build_replan
 from planner.executive.results import (
     ExecutionResult,
+    ExecutionSnapshot,
     ExecutionStatus,
     ExecutiveOptions,
     ReplanRecord,
+    TaskView,
 )
 from planner.executive.tasks import DerivedValue, PlanIndex
 from planner.temporal import (
@@ -182,6 +184,8 @@ class Executive:
         self._stop: _Stop | None = None
         self._running = False
         self._finished = False
+        self._snapshot_lock = threading.Lock()
+        self._snapshot = ExecutionSnapshot(1, 0.0, (), (), 0, 0, False)
 
     # -- public ---------------------------------------------------------------------------------
 
@@ -198,6 +202,11 @@ class Executive:
     def running_tasks(self) -> tuple[str, ...]:
         """Return the ids of tasks requested and not yet over."""
         return tuple(self._tasks)
+
+    def snapshot(self) -> ExecutionSnapshot:
+        """Return the state as of the loop's last step (safe from any thread)."""
+        with self._snapshot_lock:
+            return self._snapshot
 
     def request_stop(self, reason: str, *, source: str = "supervisor") -> None:
         """Stop the shift: the robot halts at once (in the caller's thread), then the rest."""
@@ -290,6 +299,7 @@ class Executive:
                 continue
             if self._dispatcher.finished and not self._tasks:
                 return self._finish()
+            self._take_snapshot()
             wake = self._next_wake()
             if math.isinf(wake) and not self._tasks:
                 self._halt(
@@ -872,6 +882,52 @@ class Executive:
             stack.extend(self._index.children.get(token_id, ()))
         return out
 
+    def _take_snapshot(self, *, finished: bool = False) -> None:
+        index, dispatcher = self._index, self._dispatcher
+
+        def view(token: PlanToken, start_u: float, task_id: str | None) -> TaskView:
+            latest = dispatcher.window(token.end_point)[1]
+            return TaskView(
+                token=token.id,
+                component=token.component,
+                agent=index.agents[token.component].agent,
+                value=index.original_value(token.component, token.value),
+                function=index.instruction_key(token.component, token.value),
+                start_s=self._since_start(self._seconds(start_u)),
+                latest_end_s=None
+                if math.isinf(latest)
+                else self._since_start(self._seconds(latest)),
+                task_id=task_id,
+            )
+
+        running = tuple(
+            view(
+                index.tokens[task.token],
+                self._units(task.requested_at),
+                task.task_id,
+            )
+            for task in self._tasks.values()
+        )
+        upcoming = sorted(
+            (
+                view(token, dispatcher.window(token.start_point)[0], None)
+                for token in index.tokens.values()
+                if index.is_task(token) and token.start_point not in dispatcher.executed
+            ),
+            key=lambda v: (v.start_s, v.token),
+        )
+        snapshot = ExecutionSnapshot(
+            plan_version=self._version,
+            time_s=self._since_start(self._clock.now()),
+            running=running,
+            upcoming=tuple(upcoming),
+            replans=len(self._replans),
+            tasks_completed=self._completed,
+            finished=finished,
+        )
+        with self._snapshot_lock:
+            self._snapshot = snapshot
+
     # -- ending ---------------------------------------------------------------------------------
 
     def _halt(self, cause: StopCause, reason: str, source: str) -> None:
@@ -952,6 +1008,7 @@ class Executive:
         usage: tuple[AgentUsage, ...],
     ) -> ExecutionResult:
         self._finished = True
+        self._take_snapshot(finished=True)
         return ExecutionResult(
             status=status,
             cause=cause,

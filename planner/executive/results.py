@@ -45,6 +45,37 @@ class ExecutiveOptions:
             raise ValueError(f"replan_time_limit_s {self.replan_time_limit_s} must be > 0")
 
 
+@dataclass(frozen=True, slots=True)
+class TaskView:
+    """A task as the interface shows it: who, what, and when (seconds since the shift began).
+
+    For a running task `start_s` is when it was requested; for an upcoming one the earliest
+    start the plan allows now. `latest_end_s` is None when the plan sets no limit.
+    """
+
+    token: str
+    component: str
+    agent: str
+    value: str
+    function: str | None
+    start_s: float
+    latest_end_s: float | None
+    task_id: str | None = None  # set once requested
+
+
+@dataclass(frozen=True, slots=True)
+class ExecutionSnapshot:
+    """The state of a shift at one moment, safe to read from any thread."""
+
+    plan_version: int
+    time_s: float
+    running: tuple[TaskView, ...]
+    upcoming: tuple[TaskView, ...]
+    replans: int
+    tasks_completed: int
+    finished: bool
+
+
 class ExecutionStatus(StrEnum):
     """How a shift ended."""
 

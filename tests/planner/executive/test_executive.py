@@ -206,6 +206,25 @@ def test_a_nominal_shift_runs_the_plan_as_scheduled_without_replanning() -> None
     assert usage[WORKER].idle_s == shift.result.cycle_time_s - 40.0
 
 
+def test_the_snapshot_shows_running_and_upcoming_tasks() -> None:
+    domain, problem = station(2)
+    seen = []
+
+    def look(executive: Executive, clock: SimulatedClock) -> None:
+        clock.call_at(5.0, lambda: seen.append(executive.snapshot()))
+
+    shift = run_shift(domain, problem, at=look)
+    (early,) = seen
+    assert early.plan_version == 1 and not early.finished
+    assert [(v.value, v.component, v.start_s) for v in early.running] == [("place", WORKER, 1.0)]
+    assert early.running[0].task_id is not None and early.running[0].function == f"{FUNCTION}place"
+    assert [v.value for v in early.upcoming][:2] == ["work-r", "finish"]
+    assert [v.start_s for v in early.upcoming] == sorted(v.start_s for v in early.upcoming)
+    assert len(early.upcoming) == 5  # 2 pallets × (place, work, finish), one running
+    assert early.time_s == 1.0  # as of the loop's last step: the dispatch at 1 s
+    assert shift.result.completed
+
+
 def test_a_task_late_within_its_bound_slides_the_plan_without_replanning() -> None:
     domain, problem = station(2)
     nominal = dispatch_times(run_shift(domain, problem))
