@@ -178,6 +178,7 @@ class Replanned(ExecutionEvent):
     reposted: tuple[str, ...]
     reassigned: tuple[Reassignment, ...]
     notes: tuple[str, ...]
+    guarantee: str = ""
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

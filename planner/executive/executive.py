@@ -18,8 +18,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from planner.domain.model import AgentKind, Domain, Problem
-from planner.domain.plan import Plan, PlanToken
+from planner.domain.plan import ContingentLink, Plan, PlanToken
 from planner.executive.errors import PlanNotExecutableError, ReplanError, SimulationStalledError
 from planner.executive.events import (
     AgentUsage,
@@ -61,11 +63,13 @@ from planner.executive.results import (
 )
 from planner.executive.tasks import DerivedValue, PlanIndex
 from planner.temporal import (
+    DispatchableNetwork,
     Dispatcher,
     DispatchError,
     NotControllableError,
     TemporalError,
     TemporalNetwork,
+    Wait,
 )
 
 _EPS = 1e-6
@@ -107,6 +111,7 @@ class _Stop:
 
 
 def _network(plan: Plan) -> TemporalNetwork:
+    """Return the plan's network (requirements and contingent links)."""
     if plan.network is None:
         raise PlanNotExecutableError(
             f"plan for {plan.problem} ({plan.status.value}) has no temporal network: only a plan "
@@ -120,13 +125,51 @@ def _network(plan: Plan) -> TemporalNetwork:
     return net
 
 
-def _dispatcher(plan: Plan) -> Dispatcher:
+@dataclass(frozen=True)
+class _PlainNetwork(DispatchableNetwork):
+    """A dispatchable form without waits: they come from dynamic controllability, which this
+    network lacks (a wait could then contradict a deadline and block the plan for good)."""
+
+    @property
+    def waits(self) -> tuple[Wait, ...]:
+        return ()
+
+
+def _without_guarantee(net: TemporalNetwork) -> DispatchableNetwork:
+    """Return the network in dispatchable form with no controllability reasoning: distances of
+    the plain STN (contingent links as requirements), contingent ends still observed."""
+    graph = net.distance_graph()
+    n = len(net)
+    weights = np.full((n, n), math.inf)
+    np.fill_diagonal(weights, 0.0)
+    np.minimum.at(weights, (graph.sources, graph.targets), graph.weights)
+    return _PlainNetwork(network=net, derived=(), weights=weights, found_waits=())
+
+
+#: The guarantee announced for a plan dispatched without a controllability guarantee.
+AS_SIMPLE_NETWORK = (
+    "none: not dynamically controllable ({reason}); dispatched on its simple temporal network, "
+    "so an observation it cannot absorb triggers a repair"
+)
+
+
+def _dispatcher(plan: Plan, *, accept_uncontrollable: bool) -> tuple[Dispatcher, str]:
+    """Return a dispatcher for the plan and the guarantee it runs with."""
+    net = _network(plan)
     try:
-        return Dispatcher(_network(plan))
+        return Dispatcher(net), plan.guarantee.value
     except NotControllableError as error:
-        raise PlanNotExecutableError(
-            f"plan for {plan.problem} cannot be dispatched: {error}"
-        ) from error
+        if not accept_uncontrollable:
+            raise PlanNotExecutableError(
+                f"plan for {plan.problem} cannot be dispatched: {error}"
+            ) from error
+        if not net.is_consistent():
+            raise PlanNotExecutableError(
+                f"plan for {plan.problem} cannot be dispatched: its temporal network is "
+                "inconsistent"
+            ) from error
+        reason = str(error).removeprefix("cannot dispatch this network: ")
+        return Dispatcher(_without_guarantee(net)), AS_SIMPLE_NETWORK.format(reason=reason)
 
 
 class Executive:
@@ -160,7 +203,11 @@ class Executive:
         self._plan, self._domain, self._problem = plan, domain, problem
         self._derived: dict[tuple[str, str], DerivedValue] = {}
         self._index = PlanIndex(plan, domain)
-        self._dispatcher = _dispatcher(plan)
+        self._dispatcher, self._guarantee = _dispatcher(
+            plan, accept_uncontrollable=self.options.accept_uncontrollable
+        )
+        self._links: dict[str, ContingentLink] = {}
+        self._index_links(plan)
         self._inbox = Inbox(clock)
         self._human_sink = HumanSink(self._inbox)
         self._robot_sink = RobotSink(self._inbox)
@@ -224,7 +271,7 @@ class Executive:
             ShiftStarted,
             domain=self._domain.name,
             problem=self._problem.name,
-            guarantee=self._plan.guarantee.value,
+            guarantee=self._guarantee,
             planned_makespan_s=None if makespan is None else makespan * self._unit,
             agent_tasks=sum(1 for t in self._plan.tokens() if self._index.is_task(t)),
             time_unit_s=self._unit,
@@ -424,13 +471,15 @@ class Executive:
                 "executive",
             )
 
+    def _index_links(self, plan: Plan) -> None:
+        links = plan.network.contingent if plan.network is not None else ()
+        self._links = {link.target: link for link in links}
+
     def _duration_bounds(self, token: PlanToken) -> tuple[float, float]:
         """Return a task's duration bounds in plan units (contingent link or value bounds)."""
-        net = self._plan.network
-        if net is not None:
-            for link in net.contingent:
-                if link.target == token.end_point:
-                    return float(link.lower), float(link.upper)
+        link = self._links.get(token.end_point)
+        if link is not None:
+            return float(link.lower), float(link.upper)
         upper = token.duration.upper
         return float(token.duration.lower), math.inf if upper is None else float(upper)
 
@@ -467,15 +516,14 @@ class Executive:
         return self._dispatcher.window(token.end_point)[0]
 
     def _contingent(self, point: str) -> bool:
-        net = self._plan.network
-        return net is not None and any(link.target == point for link in net.contingent)
+        """Return whether the dispatcher observes `point` (the end of a contingent link)."""
+        return point in self._links
 
     def _orphan_contingents(self) -> list[tuple[str, float]]:
         """Return contingent ends nobody reports (facts, external timelines) with their due time."""
         out = []
         executed = self._dispatcher.executed
-        net = self._plan.network
-        for link in net.contingent if net is not None else ():
+        for link in self._links.values():
             token_id = self._index.point_of_token.get(link.target)
             if link.target in executed or link.source not in executed:
                 continue
@@ -497,7 +545,9 @@ class Executive:
         for task in list(self._tasks.values()):
             no_show, overrun, hold = self._deadlines(task)
             if hold is not None and now_u + _EPS >= hold:
-                self._end_task(task, hold)
+                token = self._index.tokens[task.token]
+                if not self._waits_for_others(token, now_u):
+                    self._end_task(task, max(hold, self._last_u))
                 continue
             if no_show is not None and now + _EPS >= no_show:
                 self._fail(task, FailureKind.NO_SHOW, "", "the worker did not start the task")
@@ -518,16 +568,15 @@ class Executive:
                 wake = min(wake, no_show)
             if overrun is not None:
                 wake = min(wake, self._seconds(overrun + 2 * _EPS))
-            if hold is not None:
+            if hold is not None and hold > now_u + _EPS:
                 wake = min(wake, self._seconds(hold))
         for _, due in self._orphan_contingents():
             wake = min(wake, self._seconds(due))
         executed = self._dispatcher.executed
         awaiting = {self._index.tokens[t.token].end_point for t in self._tasks.values()}
         net = self._plan.network
-        contingent = {link.target for link in net.contingent} if net is not None else set()
         for point in net.timepoints if net is not None else ():
-            if point in executed or point in awaiting or point in contingent:
+            if point in executed or point in awaiting or point in self._links:
                 continue
             lower = self._dispatcher.window(point)[0]
             if lower > now_u + _EPS and not math.isinf(lower):
@@ -630,10 +679,16 @@ class Executive:
             self._repair.ended[token.end_point] = stamp_u
             self._close(task)
             return
-        if stamp_u + _EPS < earliest:
-            task.hold_until_u = earliest  # held until the plan's lower bound
+        if stamp_u + _EPS < earliest or self._waits_for_others(token, stamp_u):
+            task.hold_until_u = max(earliest, stamp_u)  # held until the plan can take it
             return
         self._end_task(task, stamp_u)
+
+    def _waits_for_others(self, token: PlanToken, now_u: float) -> bool:
+        """Return whether a controllable end must wait for other points (a simple-network plan)."""
+        if self._contingent(token.end_point):
+            return False
+        return token.end_point not in self._dispatcher.enabled(now_u)
 
     def _end_task(self, task: _Task, time_u: float) -> None:
         token = self._index.tokens[task.token]
@@ -811,7 +866,9 @@ class Executive:
             )
             return
         try:
-            dispatcher = _dispatcher(plan)
+            dispatcher, guarantee = _dispatcher(
+                plan, accept_uncontrollable=self.options.accept_uncontrollable
+            )
         except (PlanNotExecutableError, TemporalError) as error:
             self._halt(StopCause.REPLAN_FAILED, str(error), "executive")
             return
@@ -820,7 +877,8 @@ class Executive:
             self._derived[(derived.component, derived.name)] = derived
         self._plan, self._domain, self._problem = plan, request.domain, request.problem
         self._index = PlanIndex(plan, request.domain, derived=self._derived)
-        self._dispatcher = dispatcher
+        self._dispatcher, self._guarantee = dispatcher, guarantee
+        self._index_links(plan)
         self._version += 1
         kept: list[str] = []
         task_of_token: dict[str, str] = {}
@@ -848,6 +906,7 @@ class Executive:
             reposted=tuple(sorted(request.reposted)),
             reassigned=self._reassignments(request.retry_of, old_index),
             notes=request.notes,
+            guarantee=self._guarantee,
         )
 
     def _reassignments(

@@ -23,6 +23,10 @@ class ExecutiveOptions:
     Limits end the shift with a stated cause instead of looping: `max_overruns_per_task`,
     `max_consecutive_no_shows` (per worker), `max_consecutive_failures` (per agent value),
     `max_replans`. `replan_time_limit_s` is the planner's time limit for one repair.
+    `accept_uncontrollable`: a plan that is not dynamically controllable (the planner's
+    NOT_CONTROLLABLE) is dispatched as a simple temporal network, contingent durations read as
+    requirements (PLATINUm's behaviour): it runs, and a report outside its windows is repaired;
+    `ShiftStarted.guarantee` says so. False refuses such plans (PlanNotExecutableError).
     """
 
     no_show_timeout_s: float = 120.0
@@ -35,6 +39,7 @@ class ExecutiveOptions:
     max_consecutive_failures: int = 2
     max_replans: int = 50
     replan_time_limit_s: float = 5.0
+    accept_uncontrollable: bool = True
 
     def __post_init__(self) -> None:
         if not self.no_show_timeout_s > 0:

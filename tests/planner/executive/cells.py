@@ -197,3 +197,49 @@ def station(
         for k in range(pallets)
     ]
     return domain, Problem(f"station{pallets}", "station", tuple(facts + goals))
+
+
+def supportive(
+    *, hold: tuple[int, int, int] = (10, 11, 12), inspect: tuple[int, int, int] = (4, 8, 14)
+) -> tuple[Domain, Problem]:
+    """Return a one-goal cell where the cobot holds a part while the worker inspects it.
+
+    Both durations are contingent and the hold must contain the inspection, so no dispatcher
+    can guarantee the plan (as in a supportive HRC task whose support is not controllable).
+    """
+    u, pc = Controllability.UNCONTROLLABLE, Controllability.PARTIALLY_CONTROLLABLE
+    force = (TokenMarker.FORCE_EXPANSION,)
+    svs = (
+        StateVariable(
+            GOAL, "goals", TimelineRole.FUNCTIONAL, (Value("part", Bounds(1, None)),), "GoalT"
+        ),
+        _agent(WORKER, [_task("inspect", inspect, u)]),
+        _agent(COBOT, [_task("hold", hold, pc)]),
+    )
+    rule = SynchronizationRule(
+        GOAL,
+        "goals",
+        "part",
+        (
+            TokenSpec("h", COBOT, "tasks", "hold", markers=force),
+            TokenSpec("i", WORKER, "tasks", "inspect", markers=force),
+        ),
+        (
+            _rel(RelationKind.CONTAINS, None, "h"),
+            _rel(RelationKind.CONTAINS, "h", "i"),
+        ),
+    )
+    agents = (
+        AgentTimeline(WORKER, AgentKind.HUMAN, f"{FUNCTION}anna"),
+        AgentTimeline(COBOT, AgentKind.ROBOT, f"{FUNCTION}ur10e"),
+    )
+    notes = (Annotation("instruction:inspect", f"{FUNCTION}inspect"),)
+    domain = Domain(
+        "support", 500, svs, (rule,), annotations=Annotations(agents=agents, notes=notes)
+    )
+    tokens = (
+        ProblemToken("f0", ProblemTokenKind.FACT, WORKER, "tasks", "Idle", start=Bounds(0, 0)),
+        ProblemToken("f1", ProblemTokenKind.FACT, COBOT, "tasks", "Idle", start=Bounds(0, 0)),
+        ProblemToken("g0", ProblemTokenKind.GOAL, GOAL, "goals", "part"),
+    )
+    return domain, Problem("support1", "support", tokens)

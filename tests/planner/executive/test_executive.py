@@ -28,6 +28,7 @@ from planner.executive import (
     HumanFeedback,
     HumanResponse,
     HumanTaskRequest,
+    PlanNotExecutableError,
     Replanned,
     RobotBehaviour,
     RobotFeedback,
@@ -49,7 +50,7 @@ from planner.executive import (
     WorkerBehaviour,
     read_execution_log,
 )
-from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station
+from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station, supportive
 from tests.planner.executive.greedy import greedy_plan
 
 EXACT = WorkerBehaviour(
@@ -360,6 +361,52 @@ def test_a_mistake_is_redone() -> None:
     assert shift.result.completed
     assert [e.failure for e in shift.of(TaskFailed)] == [FailureKind.HUMAN_FAILURE]
     assert [e.value for e in shift.of(TaskDispatched)].count("place") == 2
+
+
+# -- plans without a dynamic-controllability guarantee -------------------------------------------
+
+
+def test_a_plan_that_is_not_controllable_runs_as_a_simple_network_and_says_so() -> None:
+    domain, problem = supportive()
+    plan = greedy_plan(domain, problem)
+    assert plan.status.value == "not_controllable"
+    # the worker inspects in 8 s while the cobot holds for 11: nothing leaves the windows
+    shift = run_shift(domain, problem)
+    assert shift.result.completed and not shift.result.replans
+    (started,) = [e for e in shift.events if e.kind == "shift_started"]
+    assert started.guarantee.startswith("none: not dynamically controllable")  # type: ignore[attr-defined]
+    hold = next(e for e in shift.of(TaskCompleted) if e.value == "hold")
+    inspect = next(e for e in shift.of(TaskCompleted) if e.value == "inspect")
+    assert inspect.time_s <= hold.time_s
+
+
+def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
+    domain, problem = supportive()
+    # the cobot stops holding at 12; the worker, inside the hold by the plan, ends only at 14
+    shift = run_shift(
+        domain, problem, human=first_request("inspect", HumanResponse(HumanAct.COMPLETE, 13.0))
+    )
+    assert shift.result.completed
+    (repair,) = shift.result.replans
+    assert repair.failure is FailureKind.OVERRUN and repair.time_s == 14.0
+    inspect = next(e for e in shift.of(TaskCompleted) if e.value == "inspect")
+    assert inspect.duration_s == 13.0
+
+
+def test_refusing_plans_without_the_guarantee_is_an_option() -> None:
+    domain, problem = supportive()
+    clock = SimulatedClock()
+    with pytest.raises(PlanNotExecutableError, match="not dynamically controllable"):
+        Executive(
+            greedy_plan(domain, problem),
+            domain,
+            problem,
+            human=SimulatedWorker(clock),
+            robot=SimulatedRobot(clock),
+            clock=clock,
+            replanner=greedy_plan,
+            options=ExecutiveOptions(accept_uncontrollable=False),
+        )
 
 
 # -- stopping ------------------------------------------------------------------------------------
