@@ -15,7 +15,7 @@ import math
 import threading
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -52,7 +52,13 @@ from planner.executive.ports import (
     RobotResult,
     RobotTaskRequest,
 )
-from planner.executive.replan import ExecutedPrefix, FailedTask, Replanner, build_replan
+from planner.executive.replan import (
+    ExecutedPrefix,
+    FailedTask,
+    Replanner,
+    ReplanRequest,
+    build_replan,
+)
 from planner.executive.results import (
     ExecutionResult,
     ExecutionSnapshot,
@@ -826,45 +832,83 @@ class Executive:
             failed=tuple(repair.failed),
             overrunning=frozenset(repair.overrunning),
         )
-        try:
-            request = build_replan(
-                self._index,
-                self._problem,
-                prefix,
-                overrun_extension=self.options.overrun_extension,
-                serial=self._serial,
-                version=self._version + 1,
-            )
-        except ReplanError as error:
-            self._halt(StopCause.REPLAN_FAILED, str(error), "executive")
-            return
-        self._serial = request.next_serial
+        # If the rest cannot be planned around what the robot is doing now (a support that
+        # will end before the person can start, say), withdraw the robot's running tasks and
+        # plan their work again: a second, more relaxed attempt.
+        failed_tokens = {f.token for f in repair.failed}
+        robot_tasks = [
+            t
+            for t in self._tasks.values()
+            if t.kind is AgentKind.ROBOT and t.token not in failed_tokens
+        ]
+        attempts = [prefix]
+        if robot_tasks:
+            relaxed = (*prefix.failed, *(FailedTask(t.token, exclude=False) for t in robot_tasks))
+            attempts.append(replace(prefix, failed=relaxed))
         started = time.perf_counter()
-        plan = self._replanner(
-            request.domain, request.problem, time_limit=self.options.replan_time_limit_s
-        )
-        latency = time.perf_counter() - started
-        record = ReplanRecord(
-            version=self._version + 1,
-            failure=repair.failure,
-            task_id=repair.task_id,
-            time_s=self._since_start(self._clock.now()),
-            latency_s=latency,
-            status=plan.status.value,
-            notes=request.notes,
-        )
-        self._replans.append(record)
-        if not plan.status.has_plan or plan.network is None:
-            detail = "; ".join(
-                [f"{u.element}: {u.reason}" for u in plan.unsupported] + list(plan.notes)
+        outcome: tuple[ReplanRequest, Plan] | None = None
+        failures: list[str] = []
+        for attempt in attempts:
+            try:
+                request = build_replan(
+                    self._index,
+                    self._problem,
+                    attempt,
+                    overrun_extension=self.options.overrun_extension,
+                    serial=self._serial,
+                    version=self._version + 1,
+                )
+            except ReplanError as error:
+                failures.append(str(error))
+                continue
+            plan = self._replanner(
+                request.domain, request.problem, time_limit=self.options.replan_time_limit_s
             )
+            if plan.status.has_plan and plan.network is not None:
+                outcome = (request, plan)
+                break
+            detail = "; ".join(
+                [f"{u.element}: {u.reason}" for u in plan.unsupported] + list(plan.notes[:3])
+            )
+            failures.append(
+                f"the planner returned {plan.status.value} for the remaining goals"
+                + (f" ({detail})" if detail else "")
+            )
+        latency = time.perf_counter() - started
+        notes: tuple[str, ...] = ()
+        if outcome is not None:
+            request, plan = outcome
+            self._serial = request.next_serial
+            notes = request.notes
+            if attempt is not prefix:
+                withdrawn = ", ".join(t.task_id for t in robot_tasks)
+                notes = (
+                    *notes,
+                    f"the rest could not be planned around the robot's running tasks "
+                    f"({withdrawn}): they were withdrawn and their work planned again",
+                )
+                for task in robot_tasks:
+                    self._cancel(task, "the plan changed: this work is planned again")
+                    self._close(task)
+        self._replans.append(
+            ReplanRecord(
+                version=self._version + 1,
+                failure=repair.failure,
+                task_id=repair.task_id,
+                time_s=self._since_start(self._clock.now()),
+                latency_s=latency,
+                status=outcome[1].status.value if outcome is not None else "none",
+                notes=notes or tuple(failures),
+            )
+        )
+        if outcome is None:
             self._halt(
                 StopCause.REPLAN_FAILED,
-                f"after {repair.failure.value} of {repair.task_id} the planner returned "
-                f"{plan.status.value} for the remaining goals" + (f" ({detail})" if detail else ""),
+                f"after {repair.failure.value} of {repair.task_id}: " + " / ".join(failures),
                 "executive",
             )
             return
+        request, plan = outcome
         try:
             dispatcher, guarantee = _dispatcher(
                 plan, accept_uncontrollable=self.options.accept_uncontrollable
@@ -905,7 +949,7 @@ class Executive:
             kept_running=tuple(kept),
             reposted=tuple(sorted(request.reposted)),
             reassigned=self._reassignments(request.retry_of, old_index),
-            notes=request.notes,
+            notes=notes,
             guarantee=self._guarantee,
         )
 

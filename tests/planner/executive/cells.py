@@ -200,12 +200,17 @@ def station(
 
 
 def supportive(
-    *, hold: tuple[int, int, int] = (10, 11, 12), inspect: tuple[int, int, int] = (4, 8, 14)
+    *,
+    hold: tuple[int, int, int] = (10, 11, 12),
+    inspect: tuple[int, int, int] = (4, 8, 14),
+    prepare: tuple[int, int, int] | None = None,
 ) -> tuple[Domain, Problem]:
     """Return a one-goal cell where the cobot holds a part while the worker inspects it.
 
     Both durations are contingent and the hold must contain the inspection, so no dispatcher
     can guarantee the plan (as in a supportive HRC task whose support is not controllable).
+    With `prepare`, the worker first prepares the part (before the inspection), while the
+    cobot may already start holding.
     """
     u, pc = Controllability.UNCONTROLLABLE, Controllability.PARTIALLY_CONTROLLABLE
     force = (TokenMarker.FORCE_EXPANSION,)
@@ -213,22 +218,21 @@ def supportive(
         StateVariable(
             GOAL, "goals", TimelineRole.FUNCTIONAL, (Value("part", Bounds(1, None)),), "GoalT"
         ),
-        _agent(WORKER, [_task("inspect", inspect, u)]),
+        _agent(
+            WORKER,
+            [_task("inspect", inspect, u)] + ([_task("prepare", prepare, u)] if prepare else []),
+        ),
         _agent(COBOT, [_task("hold", hold, pc)]),
     )
-    rule = SynchronizationRule(
-        GOAL,
-        "goals",
-        "part",
-        (
-            TokenSpec("h", COBOT, "tasks", "hold", markers=force),
-            TokenSpec("i", WORKER, "tasks", "inspect", markers=force),
-        ),
-        (
-            _rel(RelationKind.CONTAINS, None, "h"),
-            _rel(RelationKind.CONTAINS, "h", "i"),
-        ),
-    )
+    specs = [
+        TokenSpec("h", COBOT, "tasks", "hold", markers=force),
+        TokenSpec("i", WORKER, "tasks", "inspect", markers=force),
+    ]
+    relations = [_rel(RelationKind.CONTAINS, None, "h"), _rel(RelationKind.CONTAINS, "h", "i")]
+    if prepare:
+        specs.append(TokenSpec("p", WORKER, "tasks", "prepare", markers=force))
+        relations += [_rel(RelationKind.CONTAINS, None, "p"), _rel(RelationKind.BEFORE, "p", "i")]
+    rule = SynchronizationRule(GOAL, "goals", "part", tuple(specs), tuple(relations))
     agents = (
         AgentTimeline(WORKER, AgentKind.HUMAN, f"{FUNCTION}anna"),
         AgentTimeline(COBOT, AgentKind.ROBOT, f"{FUNCTION}ur10e"),

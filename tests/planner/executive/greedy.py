@@ -219,7 +219,10 @@ def greedy_plan(domain: Domain, problem: Problem, *, time_limit: float = 10.0) -
         """Order the pending tokens depth first, earliest start first (list scheduling)."""
         if not pending:
             return True
-        bounds = network(True, constraints + order).bounds(ORIGIN)
+        current = network(True, constraints + order)
+        if not current.is_consistent():
+            return False
+        bounds = current.bounds(ORIGIN)
         # Facts first, then locations (they span whole pallets), then agents, each by
         # earliest start: list scheduling that rarely needs to backtrack.
         candidates = sorted(

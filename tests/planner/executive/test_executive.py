@@ -393,6 +393,25 @@ def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
     assert inspect.duration_s == 13.0
 
 
+def test_when_the_rest_cannot_be_planned_around_the_robot_its_running_task_is_withdrawn() -> None:
+    domain, problem = supportive(prepare=(4, 5, 8), inspect=(6, 8, 14))
+    # The cobot starts holding at once; the worker's preparation overruns (10 s > 8 s): the
+    # hold will end before an inspection of at least 6 s can fit inside it.
+    shift = run_shift(
+        domain, problem, human=first_request("prepare", HumanResponse(HumanAct.COMPLETE, 10.0))
+    )
+    assert shift.result.completed
+    repair = shift.result.replans[0]
+    assert repair.failure is FailureKind.OVERRUN
+    assert any("withdrawn and their work planned again" in n for n in repair.notes)
+    holds = [e for e in shift.of(TaskDispatched) if e.value == "hold"]
+    assert len(holds) == 2 and holds[0].task_id in shift.robot.cancelled
+    inspect = next(
+        e for e in shift.events if isinstance(e, TaskDispatched) and e.value == "inspect"
+    )
+    assert holds[1].time_s <= inspect.time_s  # the new hold contains the inspection
+
+
 def test_refusing_plans_without_the_guarantee_is_an_option() -> None:
     domain, problem = supportive()
     clock = SimulatedClock()
