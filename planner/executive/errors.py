@@ -12,7 +12,15 @@ class PlanNotExecutableError(ExecutiveError):
 
 
 class ReplanError(ExecutiveError):
-    """The state reached during execution cannot be turned into a new planning problem."""
+    """The state reached during execution cannot be turned into a new planning problem.
+
+    `redo` names finished tasks whose fixed times make the rest impossible (a support that
+    ended before the work it supports): redoing them may make a repair possible.
+    """
+
+    def __init__(self, message: str, *, redo: tuple[str, ...] = ()) -> None:
+        super().__init__(message)
+        self.redo = redo
 
 
 class LogFormatError(ExecutiveError):

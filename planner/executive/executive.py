@@ -832,23 +832,23 @@ class Executive:
             failed=tuple(repair.failed),
             overrunning=frozenset(repair.overrunning),
         )
-        # If the rest cannot be planned around what the robot is doing now (a support that
-        # will end before the person can start, say), withdraw the robot's running tasks and
-        # plan their work again: a second, more relaxed attempt.
+        # Relaxations, when the rest cannot be planned as things stand: redo finished tasks that
+        # bound a window that has closed (a support that ended before the work it supports),
+        # and withdraw the robot's running tasks to plan their work again.
         failed_tokens = {f.token for f in repair.failed}
         robot_tasks = [
             t
             for t in self._tasks.values()
             if t.kind is AgentKind.ROBOT and t.token not in failed_tokens
         ]
-        attempts = [prefix]
-        if robot_tasks:
-            relaxed = (*prefix.failed, *(FailedTask(t.token, exclude=False) for t in robot_tasks))
-            attempts.append(replace(prefix, failed=relaxed))
         started = time.perf_counter()
         outcome: tuple[ReplanRequest, Plan] | None = None
         failures: list[str] = []
-        for attempt in attempts:
+        extra: list[str] = []
+        failed = list(prefix.failed)
+        withdrawn = False
+        for _ in range(4):  # the problem as it is, then up to three relaxations
+            attempt = replace(prefix, failed=tuple(failed))
             try:
                 request = build_replan(
                     self._index,
@@ -860,6 +860,14 @@ class Executive:
                 )
             except ReplanError as error:
                 failures.append(str(error))
+                redo = [t for t in error.redo if t not in {f.token for f in failed}]
+                if not redo:
+                    break
+                failed += [FailedTask(t, exclude=False) for t in redo]
+                extra.append(
+                    f"{error}: the finished {', '.join(redo)} will be done again, since what "
+                    "must happen within it has not"
+                )
                 continue
             plan = self._replanner(
                 request.domain, request.problem, time_limit=self.options.replan_time_limit_s
@@ -874,19 +882,22 @@ class Executive:
                 f"the planner returned {plan.status.value} for the remaining goals"
                 + (f" ({detail})" if detail else "")
             )
+            if withdrawn or not robot_tasks:
+                break
+            withdrawn = True
+            failed += [FailedTask(t.token, exclude=False) for t in robot_tasks]
+            extra.append(
+                "the rest could not be planned around the robot's running tasks "
+                f"({', '.join(t.task_id for t in robot_tasks)}): they were withdrawn and their "
+                "work planned again"
+            )
         latency = time.perf_counter() - started
         notes: tuple[str, ...] = ()
         if outcome is not None:
             request, plan = outcome
             self._serial = request.next_serial
-            notes = request.notes
-            if attempt is not prefix:
-                withdrawn = ", ".join(t.task_id for t in robot_tasks)
-                notes = (
-                    *notes,
-                    f"the rest could not be planned around the robot's running tasks "
-                    f"({withdrawn}): they were withdrawn and their work planned again",
-                )
+            notes = (*request.notes, *extra)
+            if withdrawn:
                 for task in robot_tasks:
                     self._cancel(task, "the plan changed: this work is planned again")
                     self._close(task)

@@ -112,9 +112,13 @@ class ReplanRequest:
 class _Window:
     start: list[float]
     end: list[float]
+    # finished tasks whose fixed times bound this window (candidates to redo if it empties)
+    culprits: set[str] = field(default_factory=set)
 
-    def tighten(self, which: End, lower: float, upper: float) -> None:
+    def tighten(self, which: End, lower: float, upper: float, culprit: str | None = None) -> None:
         target = self.start if which is End.START else self.end
+        if culprit is not None and (lower > target[0] or upper < target[1]):
+            self.culprits.add(culprit)
         target[0] = max(target[0], lower)
         target[1] = min(target[1], upper)
 
@@ -348,6 +352,12 @@ class _Builder:
             return (self.new_id[token.id], which)
         return self.fixed_time(token, which)
 
+    def redoable(self, token: PlanToken) -> str | None:
+        """Return the token if it is a finished agent task (whose work could be redone)."""
+        if self.index.is_task(token) and self.status.get(token.id) is Status.DONE:
+            return token.id
+        return None
+
     def relations(self) -> list[TemporalRelation]:
         out: list[TemporalRelation] = []
         for relation in self.index.plan.relations:
@@ -376,9 +386,11 @@ class _Builder:
                     continue
                 if isinstance(frm, float):
                     assert not isinstance(to, float)
-                    self.windows[to[0]].tighten(to[1], frm + pc.lower, frm + pc.upper)
+                    culprit = self.redoable(ends[pc.frm[0]])
+                    self.windows[to[0]].tighten(to[1], frm + pc.lower, frm + pc.upper, culprit)
                 elif isinstance(to, float):
-                    self.windows[frm[0]].tighten(frm[1], to - pc.upper, to - pc.lower)
+                    culprit = self.redoable(ends[pc.to[0]])
+                    self.windows[frm[0]].tighten(frm[1], to - pc.upper, to - pc.lower, culprit)
                 elif frm[0] != to[0]:
                     kind = single_pair_relation(frm[1], to[1])
                     if kind is None:
@@ -503,10 +515,13 @@ class _Builder:
             if lower - window[1] <= 1:
                 upper = lower  # rounding to whole time units
             else:
+                culprits = tuple(sorted(self.windows[token].culprits))
+                because = f" (bounded by finished {', '.join(culprits)})" if culprits else ""
                 raise ReplanError(
                     f"{token} can no longer be placed: its {what} must lie in "
-                    f"[{window[0]:g}, {window[1]:g}] (plan units), but the repair starts at "
-                    f"{self.origin}; its deadline has passed"
+                    f"[{window[0]:g}, {window[1]:g}] (plan units){because}, but the repair "
+                    f"starts at {self.origin}; its deadline has passed",
+                    redo=culprits,
                 )
         return Bounds(lower, upper)
 

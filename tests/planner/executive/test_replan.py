@@ -3,13 +3,15 @@ that a planner solves it (here the tests' greedy planner; `planner.solve` once m
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from planner.domain.model import Bounds, ProblemTokenKind, RelationKind
 from planner.domain.plan import Plan, PlanStatus
 from planner.executive import FailedTask, PlanIndex, ReplanError, Status, build_replan
 from planner.executive.replan import _Builder
-from tests.planner.executive.cells import COBOT, P1, WORKER, station
+from tests.planner.executive.cells import COBOT, P1, WORKER, station, supportive
 from tests.planner.executive.greedy import greedy_plan
 from tests.planner.executive.support import descendants, find, prefix_at
 
@@ -161,3 +163,24 @@ def test_the_repair_problem_is_a_valid_problem_of_its_domain(two: tuple) -> None
         assert request.domain.horizon > request.origin
         assert all(t.start.lower >= request.origin for t in request.problem.tokens)
         assert greedy_plan(request.domain, request.problem).status is PlanStatus.FEASIBLE
+
+
+def test_a_finished_support_that_no_longer_contains_its_work_is_named_for_redoing() -> None:
+    domain, problem = supportive()
+    plan = greedy_plan(domain, problem)
+    hold = find(plan, "g0", COBOT, "hold")
+    inspect = find(plan, "g0", WORKER, "inspect")
+    # the hold ended, the inspection it must contain never started (say the worker was away)
+    prefix = prefix_at(plan, hold.scheduled_end, now=hold.scheduled_end + 5)
+    times = {p: t for p, t in prefix.times.items() if not p.startswith(f"{inspect.id}.")}
+    prefix = replace(prefix, times=times)
+    with pytest.raises(ReplanError, match=f"bounded by finished {hold.id}") as raised:
+        build_replan(PlanIndex(plan, domain), problem, prefix)
+    assert raised.value.redo == (hold.id,)
+    again = build_replan(
+        PlanIndex(plan, domain),
+        problem,
+        replace(prefix, failed=(FailedTask(hold.id, exclude=False),)),
+    )
+    assert {t.id: t.kind for t in again.problem.tokens}["g0"] is ProblemTokenKind.GOAL
+    assert greedy_plan(again.domain, again.problem).status.has_plan
