@@ -30,7 +30,7 @@ from planner.executive import (
 )
 from tests.conftest import ONTOLOGIES
 from tests.planner.executive.cells import WORKER, Durations, station
-from tests.planner.executive.greedy import greedy_plan
+from tests.planner.executive.support import solver
 
 LUS = "https://soho-cell.org/ontologies/lus_cell#"
 ANNA, BRUNO, CARLA = (f"{LUS}worker_{n}" for n in ("anna", "bruno", "carla"))
@@ -177,7 +177,7 @@ def run(domain, problem, truths, learner, *, human=None, subscribers=()) -> None
     clock = SimulatedClock()
     behaviour = WorkerBehaviour(truths=truths, start_delay_s=(0.0, 0.0))
     executive = Executive(
-        greedy_plan(domain, problem),
+        solver(domain, problem),
         domain,
         problem,
         human=SimulatedWorker(clock, behaviour, seed=7, override=human),
@@ -185,7 +185,7 @@ def run(domain, problem, truths, learner, *, human=None, subscribers=()) -> None
             clock, override=lambda t: RobotResponse(RobotResult.SUCCEEDED, t.expected_s)
         ),
         clock=clock,
-        replanner=greedy_plan,
+        replanner=solver,
     )
     executive.bus.subscribe(learner)
     for subscriber in subscribers:

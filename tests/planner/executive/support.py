@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from planner.domain.model import Domain, Problem
 from planner.domain.plan import ORIGIN, Plan, PlanToken
 from planner.executive import ExecutedPrefix, FailedTask
+from planner.solve import SolveOptions, solve
 
 
 def descendants(plan: Plan, root: str) -> list[PlanToken]:
@@ -53,3 +55,8 @@ def prefix_at(
         failed=tuple(failed),
         overrunning=frozenset(overrunning),
     )
+
+
+def solver(domain: Domain, problem: Problem, *, time_limit: float = 10.0) -> Plan:
+    """Return `planner.solve`'s plan: the planner and replanner of these tests."""
+    return solve(domain, problem, options=SolveOptions(time_limit=time_limit))

@@ -1,7 +1,7 @@
 """Fault injection: the executive slides within bounds, repairs beyond them, stops safely.
 
-Shifts run on the simulated clock with the station of `cells.py`, the greedy planner of
-`greedy.py` as the replanner, a simulated worker and the robot stand-in; durations are exact
+Shifts run on the simulated clock with the station of `cells.py`, `planner.solve` as the planner
+and replanner, a simulated worker and the robot stand-in; durations are exact
 (no spread, no start delay) unless a test says otherwise, so the expected times are exact too.
 """
 
@@ -30,6 +30,7 @@ from planner.executive import (
     HumanTaskRequest,
     PlanNotExecutableError,
     Replanned,
+    Replanner,
     RobotBehaviour,
     RobotFeedback,
     RobotHalted,
@@ -51,7 +52,7 @@ from planner.executive import (
     read_execution_log,
 )
 from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station, supportive
-from tests.planner.executive.greedy import greedy_plan
+from tests.planner.executive.support import solver
 
 EXACT = WorkerBehaviour(
     truths={
@@ -131,8 +132,9 @@ def run_shift(
     robot_behaviour: RobotBehaviour | None = None,
     seed: int = 0,
     log: Path | None = None,
+    planner: Replanner = solver,
 ) -> Shift:
-    plan = greedy_plan(domain, problem)
+    plan = planner(domain, problem, time_limit=10.0)
     clock = SimulatedClock()
     worker = SimulatedWorker(clock, behaviour, seed=seed, override=human)
     stand_in = SimulatedRobot(clock, robot_behaviour, seed=seed + 1, override=robot)
@@ -145,7 +147,7 @@ def run_shift(
         human=recorder.human(),  # type: ignore[arg-type]
         robot=recorder.robot_port(),  # type: ignore[arg-type]
         clock=clock,
-        replanner=greedy_plan,
+        replanner=planner,
         options=options,
     )
     events: list[ExecutionEvent] = []
@@ -342,7 +344,7 @@ def test_a_robot_that_keeps_failing_with_no_one_to_take_over_ends_the_shift() ->
 def test_a_worker_who_cannot_do_a_task_hands_it_to_the_robot() -> None:
     slow_robot = Durations(work_robot=(40, 45, 50))  # so the plan gives the work to the worker
     domain, problem = station(1, slow_robot)
-    assert any(t.value == "work-h" for t in greedy_plan(domain, problem).tokens())
+    assert any(t.value == "work-h" for t in solver(domain, problem).tokens())
     shift = run_shift(
         domain, problem, human=first_request("work-h", HumanResponse(HumanAct.CANNOT_DO))
     )
@@ -368,7 +370,7 @@ def test_a_mistake_is_redone() -> None:
 
 def test_a_plan_that_is_not_controllable_runs_as_a_simple_network_and_says_so() -> None:
     domain, problem = supportive()
-    plan = greedy_plan(domain, problem)
+    plan = solver(domain, problem)
     assert plan.status.value == "not_controllable"
     # the worker inspects in 8 s while the cobot holds for 11: nothing leaves the windows
     shift = run_shift(domain, problem)
@@ -417,13 +419,13 @@ def test_refusing_plans_without_the_guarantee_is_an_option() -> None:
     clock = SimulatedClock()
     with pytest.raises(PlanNotExecutableError, match="not dynamically controllable"):
         Executive(
-            greedy_plan(domain, problem),
+            solver(domain, problem),
             domain,
             problem,
             human=SimulatedWorker(clock),
             robot=SimulatedRobot(clock),
             clock=clock,
-            replanner=greedy_plan,
+            replanner=solver,
             options=ExecutiveOptions(accept_uncontrollable=False),
         )
 
@@ -461,7 +463,7 @@ def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
             "time_unit_seconds": 0.01,
         }
     )
-    plan = greedy_plan(domain, problem)
+    plan = solver(domain, problem)
     halted: list[str] = []
 
     class Human:
@@ -491,7 +493,7 @@ def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
         human=Human(),
         robot=Robot(),
         clock=WallClock(),
-        replanner=greedy_plan,
+        replanner=solver,
     )
     done: list[ExecutionResult] = []
     runner = threading.Thread(target=lambda: done.append(executive.run()), name="executive")
@@ -510,7 +512,7 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
             "time_unit_seconds": 0.01,
         }
     )
-    plan = greedy_plan(domain, problem)
+    plan = solver(domain, problem)
 
     class Human:
         def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
@@ -538,7 +540,7 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
         human=Human(),
         robot=Robot(),
         clock=WallClock(),
-        replanner=greedy_plan,
+        replanner=solver,
     )
     result = executive.run()
     assert result.completed, result.reason

@@ -1,5 +1,5 @@
 """The repair problem: what is kept, what is posted again, how relations become windows, and
-that a planner solves it (here the tests' greedy planner; `planner.solve` once merged)."""
+that `planner.solve` solves it."""
 
 from __future__ import annotations
 
@@ -12,15 +12,16 @@ from planner.domain.plan import Plan, PlanStatus
 from planner.executive import FailedTask, PlanIndex, ReplanError, Status, build_replan
 from planner.executive.replan import _Builder
 from tests.planner.executive.cells import COBOT, P1, WORKER, station, supportive
-from tests.planner.executive.greedy import greedy_plan
-from tests.planner.executive.support import descendants, find, prefix_at
+from tests.planner.executive.support import descendants, find, prefix_at, solver
+
+GOOD = (PlanStatus.OPTIMAL, PlanStatus.FEASIBLE)
 
 
 @pytest.fixture(scope="module")
 def two() -> tuple:
     domain, problem = station(2)
-    plan = greedy_plan(domain, problem)
-    assert plan.status is PlanStatus.FEASIBLE
+    plan = solver(domain, problem)
+    assert plan.status in GOOD
     return domain, problem, plan
 
 
@@ -43,7 +44,7 @@ def test_before_anything_happened_every_goal_is_posted_again(two: tuple) -> None
     facts = {t.component: t.value for t in request.problem.facts}
     assert facts == {WORKER: "Idle", COBOT: "Idle", P1: "Free"}
     assert request.origin == 0 and request.domain.origin == 0
-    assert greedy_plan(request.domain, request.problem).status is PlanStatus.FEASIBLE
+    assert solver(request.domain, request.problem).status in GOOD
 
 
 def test_a_pallet_half_done_keeps_its_decomposition_and_its_position(two: tuple) -> None:
@@ -77,8 +78,8 @@ def test_a_pallet_half_done_keeps_its_decomposition_and_its_position(two: tuple)
     assert (RelationKind.END_END, process, request_id(request, here.id)) in relations
     assert (RelationKind.END_END, fin, process) in relations
     assert tokens[fin].kind is ProblemTokenKind.GOAL
-    new = greedy_plan(request.domain, request.problem)
-    assert new.status is PlanStatus.FEASIBLE
+    new = solver(request.domain, request.problem)
+    assert new.status in GOOD
     # the new plan finishes the pallet after the running work, before the next pallet's place
     assert new.token(fin).scheduled_start >= new.token(rest.id).scheduled_end
     next_place = find(new, other, WORKER, "place")
@@ -108,21 +109,21 @@ def test_a_failed_robot_task_is_posted_again_without_the_robot(two: tuple) -> No
     assert request.retry_of == {work.id: new_id}
     # the cobot is idle again: its state is Idle from the repair's origin
     assert {t.component: t.value for t in request.problem.facts}[COBOT] == "Idle"
-    new = greedy_plan(request.domain, request.problem)
-    assert new.status is PlanStatus.FEASIBLE
+    new = solver(request.domain, request.problem)
+    assert new.status in GOOD
     assert [t.component for t in descendants(new, new_id)[1:]] == [WORKER]
 
 
 def test_a_failed_task_without_an_alternative_is_tried_again_as_it_was(two: tuple) -> None:
     domain, problem = station(1, robot_can_work=True, human_can_work=False)
-    plan = greedy_plan(domain, problem)
+    plan = solver(domain, problem)
     work = find(plan, "g0", COBOT, "work-r")
     prefix = prefix_at(plan, work.scheduled_start + 3, failed=[FailedTask(work.id, exclude=True)])
     request = build_replan(PlanIndex(plan, domain), problem, prefix)
     assert any("no other alternative" in n for n in request.notes)
     assert not any(d.purpose == "retry" for d in request.derived)
-    new = greedy_plan(request.domain, request.problem)
-    assert new.status is PlanStatus.FEASIBLE
+    new = solver(request.domain, request.problem)
+    assert new.status in GOOD
 
 
 def test_an_overrunning_task_continues_with_a_bounded_remainder(two: tuple) -> None:
@@ -137,7 +138,7 @@ def test_an_overrunning_task_continues_with_a_bounded_remainder(two: tuple) -> N
     assert rest.value.startswith("place@rest")
     assert request.domain.state_variable(WORKER).value(rest.value).duration == Bounds(0, 6)
     assert request.origin == int(now)
-    assert greedy_plan(request.domain, request.problem).status is PlanStatus.FEASIBLE
+    assert solver(request.domain, request.problem).status in GOOD
 
 
 def test_a_goal_whose_deadline_has_passed_is_reported_not_planned() -> None:
@@ -149,8 +150,8 @@ def test_a_goal_whose_deadline_has_passed_is_reported_not_planned() -> None:
         for t in problem.tokens
     )
     problem = type(problem)(problem.name, problem.domain, late)
-    plan = greedy_plan(domain, problem)
-    assert plan.status is PlanStatus.FEASIBLE
+    plan = solver(domain, problem)
+    assert plan.status in GOOD
     with pytest.raises(ReplanError, match="g0 can no longer be placed: its end"):
         build_replan(PlanIndex(plan, domain), problem, prefix_at(plan, 0.5, now=70))
 
@@ -162,12 +163,12 @@ def test_the_repair_problem_is_a_valid_problem_of_its_domain(two: tuple) -> None
         request.problem.check_against(request.domain)
         assert request.domain.horizon > request.origin
         assert all(t.start.lower >= request.origin for t in request.problem.tokens)
-        assert greedy_plan(request.domain, request.problem).status is PlanStatus.FEASIBLE
+        assert solver(request.domain, request.problem).status in GOOD
 
 
 def test_a_finished_support_that_no_longer_contains_its_work_is_named_for_redoing() -> None:
     domain, problem = supportive()
-    plan = greedy_plan(domain, problem)
+    plan = solver(domain, problem)
     hold = find(plan, "g0", COBOT, "hold")
     inspect = find(plan, "g0", WORKER, "inspect")
     # the hold ended, the inspection it must contain never started (say the worker was away)
@@ -183,4 +184,4 @@ def test_a_finished_support_that_no_longer_contains_its_work_is_named_for_redoin
         replace(prefix, failed=(FailedTask(hold.id, exclude=False),)),
     )
     assert {t.id: t.kind for t in again.problem.tokens}["g0"] is ProblemTokenKind.GOAL
-    assert greedy_plan(again.domain, again.problem).status.has_plan
+    assert solver(again.domain, again.problem).status.has_plan
