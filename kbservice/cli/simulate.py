@@ -1,0 +1,531 @@
+"""`soho simulate`: a headless shift of the cell on the simulated clock.
+
+    soho simulate --worker anna --pallets 20 [--seed 3] [--generic]
+
+Load and reason the ontology, compile the batch for the worker (their own profile, or with
+`--generic` one population-average profile with ω = 0.5, the one-size-fits-all baseline), plan
+it, and run it with a simulated worker whose true durations are drawn around their own record
+(novices slower and more variable) and a robot stand-in sampling within its bounds. Prints the
+cycle time, the idle time of each agent, the repairs and the profile error (how far the
+durations the plan assumed are from the worker's true ones, before and after the shift's
+records are learned). The functions here are also what `bench/shift.py` runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import random
+import statistics
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from kbservice.cli.main import EXIT_OK, CliError
+
+if TYPE_CHECKING:
+    import soho
+    from compiler import CompilationResult
+    from planner.domain.model import Domain, Problem
+    from planner.domain.plan import Plan
+    from planner.executive import AgentUsage, Replanner, TaskTruth
+
+#: The bundled case study, simulated when no --ontology is given.
+CASE_STUDY = Path(__file__).resolve().parents[2] / "ontologies" / "lus_cell.owl"
+
+#: How far a worker's true mean strays from their recorded mean (lognormal σ), by level: a
+#: novice's few, older records predict them least well.
+TRUE_MEAN_DRIFT = {"novice": 0.08, "intermediate": 0.05, "expert": 0.03}
+#: Coefficient of variation of one worker's executions of a function, by level (the case
+#: study's histories: Anna 0.15, Bruno 0.08, Carla 0.03 within a 30-execution window).
+EXECUTION_CV = {"novice": 0.15, "intermediate": 0.08, "expert": 0.04}
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Faults:
+    """Optional faults of a simulated shift (probabilities per task)."""
+
+    mistakes: float = 0.0
+    no_shows: float = 0.0
+    robot_failures: float = 0.0
+    start_delay_s: tuple[float, float] = (0.0, 1.0)
+    no_show_timeout_s: float = 120.0
+
+
+@dataclass(frozen=True, slots=True)
+class PreparedShift:
+    """A compiled and planned batch for one worker, reusable across seeds."""
+
+    worker: str
+    generic: bool
+    compiled: CompilationResult
+    plan: Plan
+    solve_s: float
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ShiftReport:
+    """What a simulated shift gave (times in seconds)."""
+
+    worker: str
+    worker_name: str
+    generic: bool
+    seed: int
+    pallets: int
+    status: str
+    cause: str | None
+    reason: str
+    cycle_time_s: float
+    planned_makespan_s: float | None
+    usage: tuple[AgentUsage, ...]
+    replans: int
+    replan_latency_s: tuple[float, ...]
+    profile_error: float
+    profile_error_after: float | None
+    records_written: int
+    wall_s: float
+    solve_s: float
+
+    @property
+    def human_idle_s(self) -> float:
+        """Return the idle seconds of the human agents."""
+        return sum(u.idle_s for u in self.usage if u.kind.value == "human")
+
+    @property
+    def robot_idle_s(self) -> float:
+        """Return the idle seconds of the robot agents."""
+        return sum(u.idle_s for u in self.usage if u.kind.value == "robot")
+
+    @property
+    def speedup(self) -> float:
+        """Return simulated seconds per wall-clock second."""
+        return self.cycle_time_s / self.wall_s if self.wall_s > 0 else math.inf
+
+    def to_dict(self) -> dict[str, object]:
+        """Return the report as JSON-ready data."""
+        return {
+            "worker": self.worker,
+            "worker_name": self.worker_name,
+            "profile": "generic" if self.generic else "personalized",
+            "seed": self.seed,
+            "pallets": self.pallets,
+            "status": self.status,
+            "cause": self.cause,
+            "reason": self.reason,
+            "cycle_time_s": round(self.cycle_time_s, 3),
+            "planned_makespan_s": self.planned_makespan_s,
+            "idle_s": {u.component: round(u.idle_s, 3) for u in self.usage},
+            "busy_s": {u.component: round(u.busy_s, 3) for u in self.usage},
+            "replans": self.replans,
+            "replan_latency_s": [round(x, 4) for x in self.replan_latency_s],
+            "profile_error": round(self.profile_error, 4),
+            "profile_error_after": None
+            if self.profile_error_after is None
+            else round(self.profile_error_after, 4),
+            "records_written": self.records_written,
+            "wall_s": round(self.wall_s, 3),
+            "solve_s": round(self.solve_s, 3),
+            "speedup": round(self.speedup, 1),
+        }
+
+
+# -- profiles and truths ---------------------------------------------------------------------
+
+
+def generic_knowledge(knowledge: soho.CellKnowledge, worker: str) -> soho.CellKnowledge:
+    """Return the knowledge with `worker`'s profile replaced by the population average.
+
+    The average profile pools every worker's successful executions per function (so its means
+    are the population's) and has the intermediate level, so Eq. (4) uses ω = 0.5.
+    """
+    import soho
+
+    profile = knowledge.worker(worker)
+    pooled: dict[str, list[soho.FunctionStatistics]] = {}
+    for other in knowledge.workers:
+        for stats in other.statistics:
+            pooled.setdefault(stats.function, []).append(stats)
+    average = []
+    for function, entries in sorted(pooled.items()):
+        count = sum(s.count for s in entries)
+        if count == 0:
+            continue
+        mean = sum(s.mean * s.count for s in entries) / count
+        # pooled variance: within-worker spread plus the spread between workers' means
+        var = sum(s.count * (s.std**2 + (s.mean - mean) ** 2) for s in entries) / count
+        success = sum(s.success_rate * s.count for s in entries) / count
+        average.append(soho.FunctionStatistics(function, count, mean, math.sqrt(var), success))
+    generic = replace(
+        profile, expertise=soho.Expertise.INTERMEDIATE, statistics=tuple(average), performance=()
+    )
+    workers = tuple(generic if w.iri == profile.iri else w for w in knowledge.workers)
+    return replace(knowledge, workers=workers)
+
+
+def true_durations(
+    profile: soho.WorkerProfile,
+    population: Sequence[soho.WorkerProfile],
+    functions: Sequence[str],
+    *,
+    seed: int,
+) -> dict[str, TaskTruth]:
+    """Return the worker's true duration distribution of each function, seeded.
+
+    The true mean is the worker's recorded mean (the population's where they have none) times a
+    lognormal drift; the spread of executions grows as expertise falls (`EXECUTION_CV`).
+    """
+    from planner.executive import TaskTruth
+
+    level = profile.expertise.value if profile.expertise is not None else "intermediate"
+    rng = random.Random(f"truth:{profile.iri}:{seed}")
+    truths = {}
+    for function in sorted(functions):
+        own = profile.statistics_for(function)
+        if own is not None and own.count:
+            mean = own.mean
+        else:
+            means = [s.mean for w in population if (s := w.statistics_for(function)) and s.count]
+            if not means:
+                continue
+            mean = statistics.fmean(means)
+        drift = math.exp(rng.gauss(0.0, TRUE_MEAN_DRIFT[level]))
+        truths[function] = TaskTruth(mean * drift, EXECUTION_CV[level])
+    return truths
+
+
+def profile_error(compiled: CompilationResult, truths: Mapping[str, TaskTruth]) -> float:
+    """Return the mean relative error of the worker durations the plan assumed (δ of Eq. 4)."""
+    errors = [
+        abs(e.delta_s - truths[e.function].mean_s) / truths[e.function].mean_s
+        for e in compiled.durations
+        if e.omega is not None and e.function in truths
+    ]
+    return statistics.fmean(errors) if errors else 0.0
+
+
+def worker_functions(compiled: CompilationResult) -> list[str]:
+    """Return the function IRIs of the worker's values in a compiled domain."""
+    return sorted({e.function for e in compiled.durations if e.omega is not None})
+
+
+# -- planning and running ----------------------------------------------------------------------
+
+
+def default_solver() -> Replanner:
+    """Return `planner.solve` as a `Replanner` (the makespan objective, seed 0)."""
+    from planner.solve import SolveOptions, solve
+
+    def replan(domain: Domain, problem: Problem, *, time_limit: float) -> Plan:
+        return solve(domain, problem, options=SolveOptions(time_limit=time_limit))
+
+    return replan
+
+
+def find_worker(knowledge: soho.CellKnowledge, name: str) -> soho.WorkerProfile:
+    """Return the worker with this IRI, local name or (case-insensitive) name."""
+    try:
+        return knowledge.worker(name)
+    except KeyError:
+        matches = [w for w in knowledge.workers if w.name.casefold() == name.casefold()]
+        if len(matches) == 1:
+            return matches[0]
+        known = ", ".join(f"{w.name} ({w.iri.rsplit('#', 1)[-1]})" for w in knowledge.workers)
+        raise CliError(
+            f"no worker {name!r} in the knowledge base", hint=f"name one of: {known}"
+        ) from None
+
+
+def batch(knowledge: soho.CellKnowledge, pallets: int, goals: Sequence[str] = ()) -> list[str]:
+    """Return `pallets` goal names: `goals` (or every goal of the cell) repeated in turn."""
+    names = list(goals) or [g.iri for g in knowledge.goals]
+    if not names:
+        raise CliError("the ontology has no production goal to simulate")
+    return [names[k % len(names)] for k in range(pallets)]
+
+
+def prepare_shift(
+    knowledge: soho.CellKnowledge,
+    worker: str,
+    goals: Sequence[str],
+    *,
+    generic: bool = False,
+    solver: Replanner | None = None,
+    time_limit_s: float = 10.0,
+) -> PreparedShift:
+    """Compile and plan a batch for `worker` (their own profile, or the generic one)."""
+    import compiler
+
+    profile = find_worker(knowledge, worker)
+    source = generic_knowledge(knowledge, profile.iri) if generic else knowledge
+    try:
+        compiled = compiler.compile(source, list(goals), profile.iri)
+    except compiler.CompileError as error:
+        raise CliError(error.reason, hint=error.hint) from None
+    solve = solver or default_solver()
+    started = time.perf_counter()
+    plan = solve(compiled.domain, compiled.problem, time_limit=time_limit_s)
+    elapsed = time.perf_counter() - started
+    if not plan.status.has_plan:
+        raise CliError(
+            f"no plan for {len(goals)} pallet(s) of {profile.name}: the planner returned "
+            f"{plan.status.value} in {elapsed:.1f} s",
+            hint="give the planner more time (--time-limit) or simulate fewer pallets",
+        )
+    return PreparedShift(profile.iri, generic, compiled, plan, elapsed)
+
+
+def run_prepared_shift(
+    prepared: PreparedShift,
+    kb: soho.KnowledgeBase,
+    *,
+    seed: int,
+    faults: Faults | None = None,
+    solver: Replanner | None = None,
+    replan_time_limit_s: float = 3.0,
+    learn: bool = False,
+    log: Path | None = None,
+) -> ShiftReport:
+    """Run a planned batch on the simulated clock with a simulated worker and robot."""
+    from kbservice.learning import PerformanceLearner
+    from planner.executive import (
+        ExecutionLog,
+        Executive,
+        ExecutiveOptions,
+        RobotBehaviour,
+        SimulatedClock,
+        SimulatedRobot,
+        SimulatedWorker,
+        WorkerBehaviour,
+    )
+
+    faults = faults or Faults()
+    knowledge = kb.knowledge()
+    profile = knowledge.worker(prepared.worker)
+    compiled = prepared.compiled
+    truths = true_durations(profile, knowledge.workers, worker_functions(compiled), seed=seed)
+    clock = SimulatedClock()
+    human = SimulatedWorker(
+        clock,
+        WorkerBehaviour(
+            truths=truths,
+            start_delay_s=faults.start_delay_s,
+            mistake_probability=faults.mistakes,
+            no_show_probability=faults.no_shows,
+        ),
+        seed=seed,
+    )
+    robot = SimulatedRobot(
+        clock, RobotBehaviour(failure_probability=faults.robot_failures), seed=seed + 1
+    )
+    executive = Executive(
+        prepared.plan,
+        compiled.domain,
+        compiled.problem,
+        human=human,
+        robot=robot,
+        clock=clock,
+        replanner=solver or default_solver(),
+        options=ExecutiveOptions(
+            no_show_timeout_s=faults.no_show_timeout_s, replan_time_limit_s=replan_time_limit_s
+        ),
+    )
+    learner = None
+    if learn:
+        learner = PerformanceLearner(
+            kb, shift_start=datetime.now(UTC), function_of=_traced(compiled)
+        )
+        executive.bus.subscribe(learner)
+    execution_log = ExecutionLog(log) if log is not None else None
+    if execution_log is not None:
+        executive.bus.subscribe(execution_log)
+    started = time.perf_counter()
+    try:
+        result = executive.run()
+    finally:
+        if execution_log is not None:
+            execution_log.close()
+    wall = time.perf_counter() - started
+    after = None
+    if learner is not None:
+        import compiler
+
+        updated = kb.knowledge()
+        source = generic_knowledge(updated, profile.iri) if prepared.generic else updated
+        recompiled = compiler.compile(source, _goal_requests(compiled), profile.iri)
+        after = profile_error(recompiled, truths)
+    makespan = prepared.plan.metrics.makespan
+    unit = compiled.domain.time_unit_seconds
+    return ShiftReport(
+        worker=profile.iri,
+        worker_name=profile.name,
+        generic=prepared.generic,
+        seed=seed,
+        pallets=len(compiled.problem.goals),
+        status=result.status.value,
+        cause=None if result.cause is None else result.cause.value,
+        reason=result.reason,
+        cycle_time_s=result.cycle_time_s,
+        planned_makespan_s=None if makespan is None else makespan * unit,
+        usage=result.usage,
+        replans=len(result.replans),
+        replan_latency_s=tuple(r.latency_s for r in result.replans),
+        profile_error=profile_error(compiled, truths),
+        profile_error_after=after,
+        records_written=0
+        if learner is None
+        else sum(r.record is not None for r in learner.records),
+        wall_s=wall,
+        solve_s=prepared.solve_s,
+    )
+
+
+def _traced(compiled: CompilationResult) -> Any:
+    from compiler import TraceKind
+
+    def function_of(component: str, value: str) -> str | None:
+        try:
+            iris = compiled.trace.iris_of(TraceKind.VALUE, f"{component}.{value}")
+        except KeyError:
+            return None
+        return iris[0] if iris else None
+
+    return function_of
+
+
+def _goal_requests(compiled: CompilationResult) -> list[str]:
+    """Return the goal IRIs of a compiled problem, in order (to compile the batch again)."""
+    from compiler import TraceKind
+
+    return [
+        compiled.trace.iris_of(TraceKind.VALUE, f"{goal.component}.{goal.value}")[0]
+        for goal in compiled.problem.goals
+    ]
+
+
+# -- the command -------------------------------------------------------------------------------
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Add `soho simulate`."""
+    parser = subparsers.add_parser(
+        "simulate",
+        help="run a headless shift on the simulated clock with a simulated worker",
+        description="Compile a batch of pallets for a worker, plan it and run it with the "
+        "executive on the simulated clock: the worker's true durations are drawn around their "
+        "own record (novices slower and more variable), the robot's within its bounds. Prints "
+        "cycle time, idle time per agent, repairs and profile error. --generic plans with one "
+        "population-average profile and ω = 0.5 (the one-size-fits-all baseline). Exit 0 when "
+        "the shift ran (completed or stopped with a reason), 2 on bad input.",
+    )
+    parser.add_argument(
+        "--ontology",
+        action="append",
+        type=Path,
+        metavar="FILE",
+        help=f"ontology files (default: the bundled case study, {CASE_STUDY.name})",
+    )
+    parser.add_argument("--catalog", type=Path, help="a Protégé catalog-v001.xml")
+    parser.add_argument("--cache-dir", type=Path, help="reasoning cache folder")
+    parser.add_argument("--worker", required=True, metavar="W", help="worker IRI, name or label")
+    parser.add_argument("--pallets", type=int, default=4, metavar="N", help="pallets (default 4)")
+    parser.add_argument(
+        "--goal", action="append", default=[], metavar="G", help="goal(s) to cycle through"
+    )
+    parser.add_argument("--seed", type=int, default=0, metavar="S", help="seed (default 0)")
+    parser.add_argument(
+        "--generic", action="store_true", help="plan with the population-average profile"
+    )
+    parser.add_argument("--mistakes", type=float, default=0.0, metavar="P")
+    parser.add_argument("--no-shows", type=float, default=0.0, metavar="P")
+    parser.add_argument("--robot-failures", type=float, default=0.0, metavar="P")
+    parser.add_argument("--time-limit", type=float, default=10.0, metavar="S", help="planner, s")
+    parser.add_argument(
+        "--replan-time-limit", type=float, default=3.0, metavar="S", help="per repair, s"
+    )
+    parser.add_argument(
+        "--no-learn",
+        dest="learn",
+        action="store_false",
+        help="do not learn from the shift (by default its records go into this run's in-memory "
+        "knowledge base, and the profile error is given again after them)",
+    )
+    parser.add_argument("--log", type=Path, metavar="FILE", help="execution log (JSON lines)")
+    parser.add_argument("--json", action="store_true", help="print the report as JSON")
+    parser.set_defaults(handler=run_simulate)
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    """Run the shift and print its report."""
+    import soho
+
+    if args.pallets < 1:
+        raise CliError(f"--pallets {args.pallets} must be at least 1", hint="simulate 1 or more")
+    for name in ("mistakes", "no_shows", "robot_failures"):
+        if not 0.0 <= getattr(args, name) <= 1.0:
+            raise CliError(f"--{name.replace('_', '-')} {getattr(args, name)} is not in [0, 1]")
+    files = args.ontology or [CASE_STUDY]
+    kb = soho.load(files, catalog=args.catalog, cache_dir=args.cache_dir)
+    kb.reason()
+    knowledge = kb.knowledge()
+    profile = find_worker(knowledge, args.worker)
+    try:
+        goals = batch(knowledge, args.pallets, args.goal)
+        prepared = prepare_shift(
+            knowledge, profile.iri, goals, generic=args.generic, time_limit_s=args.time_limit
+        )
+    except KeyError as error:
+        raise CliError(str(error).strip("'\"")) from None
+    report = run_prepared_shift(
+        prepared,
+        kb,
+        seed=args.seed,
+        faults=Faults(
+            mistakes=args.mistakes, no_shows=args.no_shows, robot_failures=args.robot_failures
+        ),
+        replan_time_limit_s=args.replan_time_limit,
+        learn=args.learn,
+        log=args.log,
+    )
+    if args.json:
+        print(json.dumps(report.to_dict(), indent=2, ensure_ascii=False))
+    else:
+        print(_text(report))
+    return EXIT_OK
+
+
+def _text(report: ShiftReport) -> str:
+    profile = "generic (population average, ω 0.5)" if report.generic else "personalized"
+    lines = [
+        f"shift of {report.pallets} pallet(s) for {report.worker_name}, {profile} profile, "
+        f"seed {report.seed}: {report.status}"
+        + (f" ({report.cause}: {report.reason})" if report.cause else ""),
+        f"  cycle time        {report.cycle_time_s:9.1f} s  "
+        f"(planned {report.planned_makespan_s} s)",
+    ]
+    for usage in report.usage:
+        lines.append(
+            f"  idle {usage.component:<12} {usage.idle_s:9.1f} s  (busy {usage.busy_s:.1f} s, "
+            f"{usage.tasks} tasks)"
+        )
+    latency = (
+        f", latency median {statistics.median(report.replan_latency_s):.2f} s"
+        if report.replan_latency_s
+        else ""
+    )
+    lines.append(f"  replans           {report.replans:9d}{latency}")
+    error = f"  profile error     {100 * report.profile_error:8.1f} %"
+    if report.profile_error_after is not None:
+        error += (
+            f"  → {100 * report.profile_error_after:.1f} % after learning "
+            f"{report.records_written} records"
+        )
+    lines.append(error)
+    lines.append(
+        f"  simulated in {report.wall_s:.2f} s wall ({report.speedup:.0f}× real time), "
+        f"planning {report.solve_s:.2f} s"
+    )
+    return "\n".join(lines)
