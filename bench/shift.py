@@ -8,13 +8,17 @@ are drawn around their own record (`kbservice.cli.simulate.true_durations`), the
 samples within its bounds; no mistakes, no-shows or robot failures, so every repair comes from
 durations leaving the plan's bounds. Learning is off: every seed starts from the same profile.
 
+The pallets are planned `--batch` at a time (2 by default), one batch after the other, as
+consecutive sessions of a cell: `planner.solve` finds no plan for more than about four pallets
+of the case study at once (see docs/benchmarks/shift.md). A shift's figures add up its batches.
+
 Prints, per worker and profile, the median and IQR of cycle time, human idle, robot idle and
 repairs over the seeds; the personalized/generic ratios against the targets (cycle time ≥ 10 %
 shorter, ≥ 30 % fewer repairs); and how much faster than real time the shifts were simulated
 (simulated seconds per wall second, repairs included, the first plan excluded).
 
-    .venv/bin/python bench/shift.py [--pallets 20] [--seeds 20] [--workers anna bruno carla]
-        [--time-limit 10] [--replan-time-limit 2] [--json FILE]
+    .venv/bin/python bench/shift.py [--pallets 20] [--seeds 20] [--batch 2]
+        [--workers anna bruno carla] [--time-limit 10] [--replan-time-limit 2] [--json FILE]
 """
 
 from __future__ import annotations
@@ -31,11 +35,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from a check
 import soho
 from kbservice.cli.simulate import (
     CASE_STUDY,
+    PreparedShift,
     ShiftReport,
     batch,
     find_worker,
-    prepare_shift,
-    run_prepared_shift,
+    simulate_shift,
 )
 
 
@@ -57,6 +61,7 @@ def main() -> int:
     parser.add_argument("--ontology", type=Path, default=CASE_STUDY)
     parser.add_argument("--pallets", type=int, default=20)
     parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--batch", type=int, default=2, help="pallets per plan (0: all)")
     parser.add_argument("--workers", nargs="+", default=["anna", "bruno", "carla"])
     parser.add_argument("--time-limit", type=float, default=10.0, help="first plan, s")
     parser.add_argument("--replan-time-limit", type=float, default=2.0, help="per repair, s")
@@ -67,33 +72,41 @@ def main() -> int:
     kb.reason()
     knowledge = kb.knowledge()
     goals = batch(knowledge, args.pallets)
+    kinds = ", ".join(dict.fromkeys(g.rsplit("#", 1)[-1] for g in goals))
     print(
-        f"# {args.pallets} pallets ({', '.join(sorted(set(g.rsplit('#', 1)[-1] for g in goals)))}"
-        f" in turn), {args.seeds} seeds, first plan ≤ {args.time_limit:g} s, repairs ≤ "
+        f"# {args.pallets} pallets ({kinds} in turn) in batches of {args.batch or args.pallets}, "
+        f"{args.seeds} seeds, each plan ≤ {args.time_limit:g} s, repairs ≤ "
         f"{args.replan_time_limit:g} s; Python {platform.python_version()}, "
         f"{platform.machine()}"
     )
     reports: list[ShiftReport] = []
     rows = []
+    plans: dict[tuple[str, bool, tuple[str, ...]], PreparedShift] = {}
     for name in args.workers:
         profile = find_worker(knowledge, name)
         by_profile: dict[bool, list[ShiftReport]] = {}
         for generic in (False, True):
-            prepared = prepare_shift(
-                knowledge, profile.iri, goals, generic=generic, time_limit_s=args.time_limit
-            )
             label = "generic" if generic else "personalized"
-            print(
-                f"  {profile.name:<6} {label:<12} plan: {prepared.plan.status.value}, makespan "
-                f"{prepared.plan.metrics.makespan} s, {prepared.solve_s:.1f} s",
-                flush=True,
-            )
             shifts = []
             for seed in range(args.seeds):
-                report = run_prepared_shift(
-                    prepared, kb, seed=seed, replan_time_limit_s=args.replan_time_limit
+                report = simulate_shift(
+                    kb,
+                    profile.iri,
+                    goals,
+                    seed=seed,
+                    batch_size=args.batch,
+                    generic=generic,
+                    time_limit_s=args.time_limit,
+                    replan_time_limit_s=args.replan_time_limit,
+                    plans=plans,
                 )
                 shifts.append(report)
+                if seed == 0:
+                    print(
+                        f"  {profile.name:<6} {label:<12} {report.batches} batches planned in "
+                        f"{report.solve_s:.1f} s (planned cycle {report.planned_makespan_s:.0f} s)",
+                        flush=True,
+                    )
             by_profile[generic] = shifts
             reports.extend(shifts)
         rows.append((profile.name, by_profile))

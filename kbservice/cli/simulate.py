@@ -1,14 +1,16 @@
 """`soho simulate`: a headless shift of the cell on the simulated clock.
 
-    soho simulate --worker anna --pallets 20 [--seed 3] [--generic]
+    soho simulate --worker anna --pallets 20 [--seed 3] [--generic] [--batch 2]
 
-Load and reason the ontology, compile the batch for the worker (their own profile, or with
-`--generic` one population-average profile with ω = 0.5, the one-size-fits-all baseline), plan
-it, and run it with a simulated worker whose true durations are drawn around their own record
-(novices slower and more variable) and a robot stand-in sampling within its bounds. Prints the
-cycle time, the idle time of each agent, the repairs and the profile error (how far the
-durations the plan assumed are from the worker's true ones, before and after the shift's
-records are learned). The functions here are also what `bench/shift.py` runs.
+Load and reason the ontology; split the shift's pallets into batches (`--batch`, 2 by default,
+as consecutive sessions of a cell); compile each batch for the worker (their own profile, or
+with `--generic` one population-average profile with ω = 0.5, the one-size-fits-all baseline),
+plan it and run it with a simulated worker whose true durations are drawn around their own
+record (novices slower and more variable) and a robot stand-in sampling within its bounds.
+Prints the cycle time, the idle time of each agent, the repairs and the profile error (how far
+the durations the plans assumed are from the worker's true ones, before and after the shift's
+records are learned; by default each batch is compiled with the records of the ones before).
+The functions here are also what `bench/shift.py` runs.
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ if TYPE_CHECKING:
     from compiler import CompilationResult
     from planner.domain.model import Domain, Problem
     from planner.domain.plan import Plan
-    from planner.executive import AgentUsage, Replanner, TaskTruth
+    from planner.executive import AgentUsage, ExecutionResult, Replanner, TaskTruth
 
 #: The bundled case study, simulated when no --ontology is given.
 CASE_STUDY = Path(__file__).resolve().parents[2] / "ontologies" / "lus_cell.owl"
@@ -76,6 +78,7 @@ class ShiftReport:
     generic: bool
     seed: int
     pallets: int
+    batches: int
     status: str
     cause: str | None
     reason: str
@@ -113,6 +116,7 @@ class ShiftReport:
             "profile": "generic" if self.generic else "personalized",
             "seed": self.seed,
             "pallets": self.pallets,
+            "batches": self.batches,
             "status": self.status,
             "cause": self.cause,
             "reason": self.reason,
@@ -176,14 +180,15 @@ def true_durations(
     """Return the worker's true duration distribution of each function, seeded.
 
     The true mean is the worker's recorded mean (the population's where they have none) times a
-    lognormal drift; the spread of executions grows as expertise falls (`EXECUTION_CV`).
+    lognormal drift; the spread of executions grows as expertise falls (`EXECUTION_CV`). Each
+    function has its own seeded draw, so a function's truth does not depend on the batch.
     """
     from planner.executive import TaskTruth
 
     level = profile.expertise.value if profile.expertise is not None else "intermediate"
-    rng = random.Random(f"truth:{profile.iri}:{seed}")
     truths = {}
     for function in sorted(functions):
+        rng = random.Random(f"truth:{profile.iri}:{function}:{seed}")
         own = profile.statistics_for(function)
         if own is not None and own.count:
             mean = own.mean
@@ -197,13 +202,15 @@ def true_durations(
     return truths
 
 
-def profile_error(compiled: CompilationResult, truths: Mapping[str, TaskTruth]) -> float:
-    """Return the mean relative error of the worker durations the plan assumed (δ of Eq. 4)."""
-    errors = [
-        abs(e.delta_s - truths[e.function].mean_s) / truths[e.function].mean_s
-        for e in compiled.durations
-        if e.omega is not None and e.function in truths
-    ]
+def profile_error(compiled: Sequence[CompilationResult], truths: Mapping[str, TaskTruth]) -> float:
+    """Return the mean relative error, over the worker's functions, of the durations the plans
+    assumed (δ of Eq. 4) against the worker's true means."""
+    deltas: dict[str, float] = {}
+    for result in compiled:
+        for e in result.durations:
+            if e.omega is not None and e.function in truths:
+                deltas.setdefault(e.function, e.delta_s)
+    errors = [abs(d - truths[f].mean_s) / truths[f].mean_s for f, d in deltas.items()]
     return statistics.fmean(errors) if errors else 0.0
 
 
@@ -278,9 +285,19 @@ def prepare_shift(
     return PreparedShift(profile.iri, generic, compiled, plan, elapsed)
 
 
+@dataclass(frozen=True, slots=True)
+class BatchRun:
+    """One batch executed: the executive's result, wall seconds, records learned."""
+
+    result: ExecutionResult
+    wall_s: float
+    records: int
+
+
 def run_prepared_shift(
     prepared: PreparedShift,
     kb: soho.KnowledgeBase,
+    truths: Mapping[str, TaskTruth],
     *,
     seed: int,
     faults: Faults | None = None,
@@ -288,8 +305,8 @@ def run_prepared_shift(
     replan_time_limit_s: float = 3.0,
     learn: bool = False,
     log: Path | None = None,
-) -> ShiftReport:
-    """Run a planned batch on the simulated clock with a simulated worker and robot."""
+) -> BatchRun:
+    """Run one planned batch on the simulated clock with a simulated worker and robot."""
     from kbservice.learning import PerformanceLearner
     from planner.executive import (
         ExecutionLog,
@@ -303,10 +320,7 @@ def run_prepared_shift(
     )
 
     faults = faults or Faults()
-    knowledge = kb.knowledge()
-    profile = knowledge.worker(prepared.worker)
     compiled = prepared.compiled
-    truths = true_durations(profile, knowledge.workers, worker_functions(compiled), seed=seed)
     clock = SimulatedClock()
     human = SimulatedWorker(
         clock,
@@ -348,38 +362,123 @@ def run_prepared_shift(
     finally:
         if execution_log is not None:
             execution_log.close()
-    wall = time.perf_counter() - started
-    after = None
-    if learner is not None:
-        import compiler
+    records = 0 if learner is None else sum(r.record is not None for r in learner.records)
+    return BatchRun(result, time.perf_counter() - started, records)
 
+
+def simulate_shift(
+    kb: soho.KnowledgeBase,
+    worker: str,
+    goals: Sequence[str],
+    *,
+    seed: int,
+    batch_size: int = 2,
+    generic: bool = False,
+    faults: Faults | None = None,
+    solver: Replanner | None = None,
+    time_limit_s: float = 10.0,
+    replan_time_limit_s: float = 3.0,
+    learn: bool = False,
+    log: Path | None = None,
+    plans: dict[tuple[str, bool, tuple[str, ...]], PreparedShift] | None = None,
+) -> ShiftReport:
+    """Simulate a shift: the pallets in batches of `batch_size` (0: all at once), each batch
+    compiled, planned and run after the previous one, as a cell's sessions would be.
+
+    With `learn`, each batch's records go into `kb` and the next batch is compiled with them.
+    Without, `plans` (if given) caches the planned batches across calls, since the same batch
+    gives the same plan.
+    """
+    import compiler
+
+    knowledge = kb.knowledge()
+    profile = find_worker(knowledge, worker)
+    size = batch_size if batch_size > 0 else len(goals)
+    batches = [tuple(goals[k : k + size]) for k in range(0, len(goals), size)]
+    population = knowledge.workers
+    truths: dict[str, TaskTruth] = {}
+    compiled: list[CompilationResult] = []
+    runs: list[BatchRun] = []
+    solve_s = 0.0
+    planned_s = 0.0
+    for number, goal_batch in enumerate(batches):
+        key = (profile.iri, generic, goal_batch)
+        prepared = None if learn or plans is None else plans.get(key)
+        if prepared is None:
+            prepared = prepare_shift(
+                kb.knowledge(),
+                profile.iri,
+                goal_batch,
+                generic=generic,
+                solver=solver,
+                time_limit_s=time_limit_s,
+            )
+            solve_s += prepared.solve_s
+            if plans is not None and not learn:
+                plans[key] = prepared
+        compiled.append(prepared.compiled)
+        truths.update(
+            true_durations(profile, population, worker_functions(prepared.compiled), seed=seed)
+        )
+        makespan = prepared.plan.metrics.makespan
+        planned_s += (makespan or 0) * prepared.compiled.domain.time_unit_seconds
+        run = run_prepared_shift(
+            prepared,
+            kb,
+            truths,
+            seed=seed * 1000 + number,
+            faults=faults,
+            solver=solver,
+            replan_time_limit_s=replan_time_limit_s,
+            learn=learn,
+            log=log,
+        )
+        runs.append(run)
+        if not run.result.completed:
+            break
+    after = None
+    if learn:
         updated = kb.knowledge()
-        source = generic_knowledge(updated, profile.iri) if prepared.generic else updated
-        recompiled = compiler.compile(source, _goal_requests(compiled), profile.iri)
-        after = profile_error(recompiled, truths)
-    makespan = prepared.plan.metrics.makespan
-    unit = compiled.domain.time_unit_seconds
+        source = generic_knowledge(updated, profile.iri) if generic else updated
+        after = profile_error(
+            [compiler.compile(source, list(b), profile.iri) for b in dict.fromkeys(batches)],
+            truths,
+        )
+    last = runs[-1].result
+    usage: dict[str, AgentUsage] = {}
+    for run in runs:
+        for u in run.result.usage:
+            seen = usage.get(u.component)
+            usage[u.component] = (
+                u
+                if seen is None
+                else replace(
+                    seen,
+                    busy_s=seen.busy_s + u.busy_s,
+                    idle_s=seen.idle_s + u.idle_s,
+                    tasks=seen.tasks + u.tasks,
+                )
+            )
     return ShiftReport(
         worker=profile.iri,
         worker_name=profile.name,
-        generic=prepared.generic,
+        generic=generic,
         seed=seed,
-        pallets=len(compiled.problem.goals),
-        status=result.status.value,
-        cause=None if result.cause is None else result.cause.value,
-        reason=result.reason,
-        cycle_time_s=result.cycle_time_s,
-        planned_makespan_s=None if makespan is None else makespan * unit,
-        usage=result.usage,
-        replans=len(result.replans),
-        replan_latency_s=tuple(r.latency_s for r in result.replans),
+        pallets=len(goals),
+        batches=len(batches),
+        status=last.status.value,
+        cause=None if last.cause is None else last.cause.value,
+        reason=last.reason,
+        cycle_time_s=sum(r.result.cycle_time_s for r in runs),
+        planned_makespan_s=planned_s,
+        usage=tuple(usage.values()),
+        replans=sum(len(r.result.replans) for r in runs),
+        replan_latency_s=tuple(x.latency_s for r in runs for x in r.result.replans),
         profile_error=profile_error(compiled, truths),
         profile_error_after=after,
-        records_written=0
-        if learner is None
-        else sum(r.record is not None for r in learner.records),
-        wall_s=wall,
-        solve_s=prepared.solve_s,
+        records_written=sum(r.records for r in runs),
+        wall_s=sum(r.wall_s for r in runs),
+        solve_s=solve_s,
     )
 
 
@@ -394,16 +493,6 @@ def _traced(compiled: CompilationResult) -> Any:
         return iris[0] if iris else None
 
     return function_of
-
-
-def _goal_requests(compiled: CompilationResult) -> list[str]:
-    """Return the goal IRIs of a compiled problem, in order (to compile the batch again)."""
-    from compiler import TraceKind
-
-    return [
-        compiled.trace.iris_of(TraceKind.VALUE, f"{goal.component}.{goal.value}")[0]
-        for goal in compiled.problem.goals
-    ]
 
 
 # -- the command -------------------------------------------------------------------------------
@@ -436,6 +525,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "--goal", action="append", default=[], metavar="G", help="goal(s) to cycle through"
     )
     parser.add_argument("--seed", type=int, default=0, metavar="S", help="seed (default 0)")
+    parser.add_argument(
+        "--batch",
+        type=int,
+        default=2,
+        metavar="N",
+        help="plan N pallets at a time, one batch after the other (default 2; 0: all at once)",
+    )
     parser.add_argument(
         "--generic", action="store_true", help="plan with the population-average profile"
     )
@@ -472,24 +568,27 @@ def run_simulate(args: argparse.Namespace) -> int:
     kb.reason()
     knowledge = kb.knowledge()
     profile = find_worker(knowledge, args.worker)
+    if args.batch < 0:
+        raise CliError(f"--batch {args.batch} must be 0 (all at once) or more")
     try:
         goals = batch(knowledge, args.pallets, args.goal)
-        prepared = prepare_shift(
-            knowledge, profile.iri, goals, generic=args.generic, time_limit_s=args.time_limit
+        report = simulate_shift(
+            kb,
+            profile.iri,
+            goals,
+            seed=args.seed,
+            batch_size=args.batch,
+            generic=args.generic,
+            faults=Faults(
+                mistakes=args.mistakes, no_shows=args.no_shows, robot_failures=args.robot_failures
+            ),
+            time_limit_s=args.time_limit,
+            replan_time_limit_s=args.replan_time_limit,
+            learn=args.learn,
+            log=args.log,
         )
     except KeyError as error:
         raise CliError(str(error).strip("'\"")) from None
-    report = run_prepared_shift(
-        prepared,
-        kb,
-        seed=args.seed,
-        faults=Faults(
-            mistakes=args.mistakes, no_shows=args.no_shows, robot_failures=args.robot_failures
-        ),
-        replan_time_limit_s=args.replan_time_limit,
-        learn=args.learn,
-        log=args.log,
-    )
     if args.json:
         print(json.dumps(report.to_dict(), indent=2, ensure_ascii=False))
     else:
@@ -500,11 +599,11 @@ def run_simulate(args: argparse.Namespace) -> int:
 def _text(report: ShiftReport) -> str:
     profile = "generic (population average, ω 0.5)" if report.generic else "personalized"
     lines = [
-        f"shift of {report.pallets} pallet(s) for {report.worker_name}, {profile} profile, "
-        f"seed {report.seed}: {report.status}"
+        f"shift of {report.pallets} pallet(s) in {report.batches} batch(es) for "
+        f"{report.worker_name}, {profile} profile, seed {report.seed}: {report.status}"
         + (f" ({report.cause}: {report.reason})" if report.cause else ""),
         f"  cycle time        {report.cycle_time_s:9.1f} s  "
-        f"(planned {report.planned_makespan_s} s)",
+        f"(planned {report.planned_makespan_s:.0f} s)",
     ]
     for usage in report.usage:
         lines.append(

@@ -36,7 +36,8 @@ def test_a_shift_prints_cycle_time_idle_replans_and_profile_error(
     )
     assert result.returncode == 0, result.stderr
     out = result.stdout
-    assert "shift of 2 pallet(s) for Anna, personalized profile, seed 1: completed" in out
+    assert "shift of 2 pallet(s) in 1 batch(es) for Anna, personalized profile, seed 1" in out
+    assert ": completed" in out
     for line in ("cycle time", "idle Worker", "idle Cobot", "replans", "profile error"):
         assert line in out
     assert "after learning 8 records" in out  # her 8 human tasks were learned
@@ -50,6 +51,8 @@ def test_the_generic_profile_and_json_output(cache: Path) -> None:
         "--worker",
         "worker_carla",
         "--pallets",
+        "3",
+        "--batch",
         "1",
         "--generic",
         "--json",
@@ -59,7 +62,8 @@ def test_the_generic_profile_and_json_output(cache: Path) -> None:
     assert result.returncode == 0, result.stderr
     report = json.loads(result.stdout)
     assert report["profile"] == "generic" and report["status"] == "completed"
-    assert report["pallets"] == 1 and report["profile_error_after"] is None
+    assert report["pallets"] == 3 and report["batches"] == 3
+    assert report["profile_error_after"] is None
     assert report["cycle_time_s"] > 0 and set(report["idle_s"]) == {"Worker", "Cobot"}
     assert report["speedup"] >= 50
 
