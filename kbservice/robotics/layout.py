@@ -116,7 +116,8 @@ def robot_catalog(knowledge: CellKnowledge) -> RobotCatalog:
                 raise
             # a worker's function the robot cannot model (an inspection): no effect on its world
     tasks = {
-        iri: task for iri, task in operations.items()
+        iri: task
+        for iri, task in operations.items()
         if any(p.kind is AgentKind.ROBOT for p in knowledge.functions[iri].performers)
     }
     pallets = {g.workpiece for g in knowledge.goals if g.workpiece}

@@ -1,0 +1,381 @@
+"""The simulated UR10e as the executive's `RobotPort`, in a process of its own.
+
+The robot's simulation (PyBullet, OMPL, toppra) runs in a child process so the service stays
+responsive and a crash there is reported as a failed task, never taking the cell down. The port
+also keeps the simulated station in step with what the worker does: when the worker moves a pallet
+onto a position, takes a piece or loosens a nut, the robot's world is told before its next task.
+
+Time: the robot simulation has its own simulated clock; the port reports a task's outcome on the
+executive's clock at request time + the simulated duration (scheduled on a `SimulatedClock`, or
+paced on the wall clock by a timer thread for a live cell).
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import multiprocessing.connection
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from kbservice.robotics.layout import LayoutMappingError, RobotCatalog
+from planner.executive.ports import (
+    PlannedTrajectory,
+    RobotFeedback,
+    RobotResult,
+    RobotTaskRequest,
+)
+from robot.scene import layout as rl
+from robot.scene.avatar import avatar_motion_for
+
+#: How long to wait for the robot process to answer one task (wall seconds) before calling it hung.
+TASK_TIMEOUT_S = 300.0
+
+_RESULT_OF_CODE = {
+    "success": RobotResult.SUCCEEDED,
+    "no_ik": RobotResult.PLANNING_FAILED,
+    "no_path": RobotResult.PLANNING_FAILED,
+    "stopped": RobotResult.PROTECTIVE_STOP,
+    "timeout": RobotResult.PROTECTIVE_STOP,
+}
+
+
+@dataclass(frozen=True, slots=True)
+class TaskSummary:
+    """What the robot process reports about one executed task (plain data: it crosses processes)."""
+
+    code: str
+    duration_s: float  # simulated seconds
+    message: str
+    tcp_paths: tuple[tuple[tuple[float, float, float], ...], ...]  # planned TCP paths (m)
+    min_separation_m: float
+    safety_stops: int
+    overruns: int
+    planning_time_s: float
+
+
+@dataclass
+class StationLog:
+    """What the robot did over a session, for the shift report."""
+
+    executed: list[tuple[str, TaskSummary]] = field(default_factory=list)
+
+    @property
+    def min_separation_m(self) -> float:
+        """Return the smallest robot–worker separation seen (metres; inf if never near)."""
+        return min((s.min_separation_m for _, s in self.executed), default=float("inf"))
+
+    @property
+    def safety_stops(self) -> int:
+        """Return the number of speed-and-separation stops."""
+        return sum(s.safety_stops for _, s in self.executed)
+
+
+def _serve(
+    connection: multiprocessing.connection.Connection,
+    layout: rl.StationLayout,
+    settings: Any,
+    stop: Any,
+) -> None:
+    """The child process: one RobotExecutor, answering requests until told to quit."""
+    from robot.skills.executor import RobotExecutor
+
+    executor = RobotExecutor(layout, settings=settings)
+    watcher_done = threading.Event()
+
+    def watch_stop() -> None:
+        while not watcher_done.is_set():
+            if stop.wait(0.05):
+                executor.request_stop()
+                stop.clear()
+
+    threading.Thread(target=watch_stop, daemon=True).start()
+    try:
+        while True:
+            message = connection.recv()
+            kind = message[0]
+            if kind == "quit":
+                break
+            if kind == "set_piece":
+                executor.set_piece(message[1], message[2])
+            elif kind == "set_tight":
+                executor.set_tight(message[1], message[2])
+            elif kind == "execute":
+                task, worker_path = message[1], message[2]
+                try:
+                    result = executor.execute(task, worker_path=worker_path)
+                except Exception as error:
+                    connection.send(
+                        TaskSummary(
+                            "error",
+                            0.0,
+                            f"{type(error).__name__}: {error}",
+                            (),
+                            float("inf"),
+                            0,
+                            0,
+                            0.0,
+                        )
+                    )
+                    continue
+                connection.send(
+                    TaskSummary(
+                        code=result.code.value,
+                        duration_s=float(result.duration_s),
+                        message=result.message,
+                        tcp_paths=tuple(
+                            tuple((float(x), float(y), float(z)) for x, y, z in path)
+                            for path in result.planned_paths
+                        ),
+                        min_separation_m=float(result.min_separation_m),
+                        safety_stops=int(result.safety_stops),
+                        overruns=int(result.overruns),
+                        planning_time_s=float(result.planning_time_s),
+                    )
+                )
+            elif kind == "clock":
+                connection.send(executor.clock_s)
+    finally:
+        watcher_done.set()
+        executor.close()
+
+
+class RobotProcess:
+    """The robot simulation in a spawned child process, with a thread-safe stop."""
+
+    def __init__(self, layout: rl.StationLayout, *, settings: Any = None) -> None:
+        from robot.skills.settings import ExecutorSettings
+
+        # This process already isolates the robot from the service, so it plans in-process (a
+        # daemonic process may not start the planner's own worker process anyway).
+        settings = settings or ExecutorSettings(use_worker_process=False)
+        context = multiprocessing.get_context("spawn")
+        self._stop = context.Event()
+        self._connection, child = context.Pipe()
+        self._process = context.Process(
+            target=_serve,
+            args=(child, layout, settings, self._stop),
+            name="soho-robot",
+            daemon=True,
+        )
+        self._process.start()
+        child.close()
+        self._lock = threading.Lock()
+
+    @property
+    def alive(self) -> bool:
+        """Return whether the child process is running."""
+        return self._process.is_alive()
+
+    def tell(self, *message: object) -> None:
+        """Send a state update (no answer)."""
+        with self._lock:
+            self._connection.send(message)
+
+    def execute(self, task: rl.RobotTask, worker_path: Any = None) -> TaskSummary:
+        """Run a task in the child; a crash or a hang becomes a failed summary, not an exception."""
+        with self._lock:
+            try:
+                self._connection.send(("execute", task, worker_path))
+                if not self._connection.poll(TASK_TIMEOUT_S):
+                    self._process.kill()
+                    return _crashed(f"the robot process did not answer within {TASK_TIMEOUT_S} s")
+                answer = self._connection.recv()
+            except (EOFError, BrokenPipeError, ConnectionResetError, OSError) as error:
+                return _crashed(f"the robot process stopped ({type(error).__name__})")
+        assert isinstance(answer, TaskSummary)
+        return answer
+
+    def stop_motion(self) -> None:
+        """Halt the running motion at its next control tick (any thread, never blocks)."""
+        self._stop.set()
+
+    def close(self) -> None:
+        """End the child process."""
+        try:
+            with self._lock:
+                self._connection.send(("quit",))
+        except (BrokenPipeError, OSError):
+            pass
+        self._process.join(timeout=10)
+        if self._process.is_alive():
+            self._process.kill()
+
+
+def _crashed(message: str) -> TaskSummary:
+    return TaskSummary("process_crashed", 0.0, message, (), float("inf"), 0, 0, 0.0)
+
+
+class StationRobotPort:
+    """`RobotPort` on the simulated station: one robot task at a time, reported on `clock`.
+
+    `schedule(when, callback)` runs a callback at executive time `when`: `SimulatedClock.call_at`
+    for a simulated shift, a timer thread for a live cell (`wall_schedule`).
+    """
+
+    def __init__(
+        self,
+        catalog: RobotCatalog,
+        *,
+        now: Callable[[], float],
+        schedule: Callable[[float, Callable[[], None]], Any],
+        process: RobotProcess | None = None,
+    ) -> None:
+        self.catalog = catalog
+        self.log = StationLog()
+        self._now = now
+        self._schedule = schedule
+        self._process = process or RobotProcess(catalog.layout)
+        self._worker: tuple[rl.HumanTask, float] | None = None
+        self._cancelled: set[str] = set()
+        self._halted = False
+
+    # --- RobotPort --------------------------------------------------------------------------
+    def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+        """Run the task in the robot process and schedule its reports."""
+        self._halted = False
+        start = self._now()
+        try:
+            robot_task = self.catalog.task(task.function or "")
+        except LayoutMappingError:
+            self._schedule(
+                start,
+                lambda: feedback.outcome(
+                    task.task_id,
+                    RobotResult.FAILED,
+                    code="no_skill",
+                    measured_s=0.0,
+                    message=str(error),
+                ),
+            )
+            return
+        summary = self._process.execute(robot_task, self._worker_path())
+        self.log.executed.append((task.task_id, summary))
+        if summary.tcp_paths:
+            trajectory = _display_trajectory(summary)
+            self._schedule(start, lambda: feedback.trajectory(task.task_id, trajectory))
+        self._schedule(
+            start + summary.duration_s / 2, lambda: self._report_progress(task.task_id, feedback)
+        )
+        result = _RESULT_OF_CODE.get(summary.code, RobotResult.FAILED)
+        self._schedule(
+            start + summary.duration_s,
+            lambda: self._report_outcome(task.task_id, feedback, result, summary),
+        )
+
+    def cancel(self, task_id: str, *, reason: str) -> None:
+        """Withdraw a task: its pending reports are dropped."""
+        self._cancelled.add(task_id)
+
+    def halt(self) -> None:
+        """Stop the robot's motion now; pending reports are dropped."""
+        self._halted = True
+        self._process.stop_motion()
+
+    # --- the worker's side of the station ---------------------------------------------------
+    def worker_started(self, function: str | None, expected_s: float) -> None:
+        """Tell the robot the worker began a function (the avatar follows it for SSM)."""
+        operation = self.catalog.operations.get(function or "")
+        if operation is None:
+            self._worker = None
+            return
+        locations = tuple(
+            loc
+            for loc in (operation.location, operation.start_location, operation.end_location)
+            if loc is not None
+        )
+        self._worker = (
+            rl.HumanTask(operation.function, locations, max(expected_s, 1.0)),
+            self._now(),
+        )
+
+    def worker_completed(self, function: str | None) -> None:
+        """Apply what the worker's function changed in the station (pieces, pallets, nuts)."""
+        self._worker = None
+        operation = self.catalog.operations.get(function or "")
+        if operation is None:
+            return
+        kind, piece = operation.kind, operation.workpiece
+        if kind is rl.TaskKind.PICK_PLACE and operation.iri in self.catalog.pallet_moves:
+            if operation.start_location:
+                self._set_piece(operation.start_location, None)
+            if operation.end_location:
+                self._set_piece(operation.end_location, piece)
+                self._set_tight(operation.end_location, True)  # pallets arrive locked
+        elif kind is rl.TaskKind.PICK and operation.location:
+            self._set_piece(operation.location, piece)
+        elif kind is rl.TaskKind.RELEASE and operation.location:
+            self._set_piece(operation.location, None)
+        elif kind in (rl.TaskKind.SCREW, rl.TaskKind.UNSCREW) and operation.location:
+            self._set_tight(operation.location, kind is rl.TaskKind.SCREW)
+        elif kind is rl.TaskKind.MOUNT and operation.location:
+            self._set_piece(operation.location, piece)
+
+    def close(self) -> None:
+        """End the robot process."""
+        self._process.close()
+
+    # --- internals --------------------------------------------------------------------------
+    def _set_piece(self, location: str, piece: str | None) -> None:
+        if self._reachable(location):
+            self._process.tell("set_piece", location, piece)
+
+    def _set_tight(self, location: str, tight: bool) -> None:
+        if self._reachable(location):
+            self._process.tell("set_tight", location, tight)
+
+    def _reachable(self, location: str) -> bool:
+        try:
+            self.catalog.layout.place(location)
+        except Exception:  # a location the robot's layout does not model (a box elsewhere)
+            return False
+        return True
+
+    def _worker_path(self) -> Any:
+        if self._worker is None:
+            return None
+        task, _ = self._worker
+        try:
+            return avatar_motion_for(task, self.catalog.layout)
+        except Exception:
+            return None
+
+    def _report_progress(self, task_id: str, feedback: RobotFeedback) -> None:
+        if task_id not in self._cancelled and not self._halted:
+            feedback.progress(task_id, 0.5)
+
+    def _report_outcome(
+        self, task_id: str, feedback: RobotFeedback, result: RobotResult, summary: TaskSummary
+    ) -> None:
+        if task_id in self._cancelled:
+            return
+        if self._halted:
+            result = RobotResult.PROTECTIVE_STOP
+        feedback.outcome(
+            task_id,
+            result,
+            code=summary.code,
+            measured_s=summary.duration_s,
+            message=summary.message,
+        )
+
+
+def _display_trajectory(summary: TaskSummary) -> PlannedTrajectory:
+    """Return the planned TCP path as (x, y, z) 'joints' over the task's duration, for display."""
+    points = [p for path in summary.tcp_paths for p in path]
+    count = max(len(points), 1)
+    times = tuple(summary.duration_s * i / max(count - 1, 1) for i in range(count))
+    return PlannedTrajectory(("tcp_x", "tcp_y", "tcp_z"), times, tuple(points))
+
+
+def wall_schedule(now: Callable[[], float]) -> Callable[[float, Callable[[], None]], Any]:
+    """Return a scheduler that runs callbacks at wall-clock executive times (timer threads)."""
+
+    def schedule(when: float, callback: Callable[[], None]) -> threading.Timer:
+        timer = threading.Timer(max(0.0, when - now()), callback)
+        timer.daemon = True
+        timer.start()
+        return timer
+
+    return schedule

@@ -1,0 +1,124 @@
+"""The simulated UR10e as the executive's RobotPort: real PyBullet in a child process."""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import threading
+from collections.abc import Iterator
+
+import pytest
+
+import soho
+from kbservice.robotics.layout import RobotCatalog, robot_catalog
+from kbservice.robotics.station import RobotProcess, StationRobotPort
+from planner.executive.clock import SimulatedClock
+from planner.executive.ports import PlannedTrajectory, RobotResult, RobotTaskRequest
+from tests.conftest import ONTOLOGIES
+
+pytestmark = [pytest.mark.needs_java, pytest.mark.slow]
+LUS = "https://soho-cell.org/ontologies/lus_cell#"
+
+
+@pytest.fixture(scope="module")
+def catalog(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RobotCatalog]:
+    kb = soho.load(ONTOLOGIES / "lus_cell.owl", cache_dir=tmp_path_factory.mktemp("cache"))
+    kb.reason()
+    yield robot_catalog(kb.knowledge())
+    kb.close()
+
+
+class Recorder:
+    """A RobotFeedback that remembers what it heard, with the clock's time."""
+
+    def __init__(self, clock: SimulatedClock) -> None:
+        self.clock = clock
+        self.outcomes: list[tuple[float, RobotResult, str, float | None]] = []
+        self.trajectories: list[PlannedTrajectory] = []
+
+    def progress(self, task_id: str, fraction: float) -> None:
+        pass
+
+    def trajectory(self, task_id: str, trajectory: PlannedTrajectory) -> None:
+        self.trajectories.append(trajectory)
+
+    def outcome(
+        self,
+        task_id: str,
+        result: RobotResult,
+        *,
+        code: str = "",
+        measured_s: float | None = None,
+        message: str = "",
+    ) -> None:
+        self.outcomes.append((self.clock.now(), result, code, measured_s))
+
+
+def _request(function: str, task_id: str = "t1") -> RobotTaskRequest:
+    return RobotTaskRequest(
+        task_id=task_id,
+        token=task_id,
+        component="Cobot",
+        agent=LUS + "ur10e",
+        value="v",
+        function=function,
+        plan_version=1,
+        requested_s=0.0,
+        expected_s=30.0,
+        bounds_s=(10.0, 60.0),
+        latest_end_s=None,
+    )
+
+
+def _run_until_idle(clock: SimulatedClock) -> None:
+    clock.wait(math.inf, threading.Event()) if clock.pending else None
+
+
+def test_a_robot_task_runs_in_the_station_after_the_worker_brings_the_pallet(
+    catalog: RobotCatalog,
+) -> None:
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        port.worker_completed(LUS + "f_place_1121_p0p1_human")  # the pallet arrives on P1
+        recorder = Recorder(clock)
+        port.request(_request(LUS + "f_unscrew_1121_p1_robot"), recorder)
+        clock.wait(10_000.0, threading.Event())
+        ((when, result, code, measured),) = recorder.outcomes
+        assert result is RobotResult.SUCCEEDED, code
+        assert measured is not None and measured > 1.0
+        assert when == pytest.approx(measured)  # reported on the executive's clock
+        assert recorder.trajectories and recorder.trajectories[0].positions
+        assert port.log.executed[0][1].code == "success"
+    finally:
+        port.close()
+
+
+def test_without_a_pallet_the_robot_reports_a_failed_precondition(catalog: RobotCatalog) -> None:
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        recorder = Recorder(clock)
+        port.request(_request(LUS + "f_unscrew_1121_p2_robot"), recorder)
+        clock.wait(10_000.0, threading.Event())
+        ((_, result, code, _),) = recorder.outcomes
+        assert result is RobotResult.FAILED and code == "precondition_failed"
+    finally:
+        port.close()
+
+
+def test_a_crashed_robot_process_is_a_failed_task_not_a_crash(catalog: RobotCatalog) -> None:
+    clock = SimulatedClock()
+    process = RobotProcess(catalog.layout)
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at, process=process)
+    try:
+        os.kill(process._process.pid, signal.SIGKILL)
+        process._process.join(10)
+        recorder = Recorder(clock)
+        port.request(_request(LUS + "f_unscrew_1121_p1_robot"), recorder)
+        clock.wait(10_000.0, threading.Event())
+        ((_, result, code, _),) = recorder.outcomes
+        assert result is RobotResult.FAILED and code == "process_crashed"
+    finally:
+        port.close()
