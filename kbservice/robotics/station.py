@@ -238,7 +238,8 @@ class StationRobotPort:
         start = self._now()
         try:
             robot_task = self.catalog.task(task.function or "")
-        except LayoutMappingError:
+        except LayoutMappingError as error:
+            reason = str(error)
             self._schedule(
                 start,
                 lambda: feedback.outcome(
@@ -246,7 +247,7 @@ class StationRobotPort:
                     RobotResult.FAILED,
                     code="no_skill",
                     measured_s=0.0,
-                    message=str(error),
+                    message=reason,
                 ),
             )
             return
