@@ -7,7 +7,8 @@ Starts `soho serve` on the bundled case study in a fresh data directory (or uses
 in the demo users, and for each scenario prints:
 - at a fixed rate (open loop): requests are sent on a fixed schedule whatever the answers, so a
   slow answer delays nobody's send time; latency is measured from the scheduled send time, so
-  queueing counts (no coordinated omission); p50, p99, max and the achieved rate;
+  queueing counts (no coordinated omission); p50, p99, max and the achieved rate, after one
+  second of warm-up at the same rate (discarded);
 - throughput (closed loop): 8 connections sending as fast as answers come back.
 
 Scenarios: profile reads (GET /api/workers/{id} as the worker: a knowledge snapshot read plus an
@@ -184,7 +185,12 @@ async def closed_loop(
 # --- the server --------------------------------------------------------------------------------
 def start_server(data_dir: Path, synchronous: str) -> tuple[subprocess.Popen[str], str, dict]:
     """Start `soho serve` on a free port; return the process, its URL and the demo passwords."""
-    env = {**os.environ, "PYTHONPATH": str(REPO), "SOHO_SYNCHRONOUS": synchronous}
+    env = {
+        **os.environ,
+        "PYTHONPATH": str(REPO),
+        "SOHO_SYNCHRONOUS": synchronous,
+        "SOHO_TIME_SCALE": "100",  # sessions of the completion scenario run 100x faster
+    }
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
@@ -241,7 +247,11 @@ def machine() -> str:
                 break
     except OSError:
         pass
-    return f"{os.cpu_count()} cores, {model}, Python {platform.python_version()}"
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    return (
+        f"{os.cpu_count()} cores, {model}, Python {platform.python_version()}; "
+        f"load average {load} (other processes compete for the same cores)"
+    )
 
 
 def wait_ready(url: str) -> None:
@@ -300,6 +310,8 @@ def run(
     for label, make in scenarios:
         slow = label.startswith("compile")
         chosen = min(rate, 20) if slow else rate
+        # Warm-up (discarded): connections opened, first-call paths taken, caches filled.
+        asyncio.run(open_loop(host, int(port), make, rate=chosen, seconds=1.0))
         result = measured(
             pid,
             lambda make=make, chosen=chosen: asyncio.run(
@@ -320,13 +332,57 @@ def run(
 
 
 def completion_scenario(url: str, anna: str, passwords: dict[str, str]) -> str | None:
-    """Return the task-completion figures, or None when the service has no sessions yet."""
+    """Run 2-pallet sessions for Anna and time each task completion (the report committed, the
+    audit row committed, the executive told); None when the service has no sessions."""
     import httpx
 
-    probe = httpx.get(f"{url}/api/sessions", headers={"Authorization": f"Bearer {anna}"})
-    if probe.status_code == 404:
-        print("(no session routes: task-completion scenario skipped)")
-    return None
+    headers = {"Authorization": f"Bearer {anna}"}
+    with httpx.Client(base_url=url, headers=headers, timeout=120) as client:
+        if client.get("/api/sessions").status_code == 404:
+            print("(no session routes: task-completion scenario skipped)")
+            return None
+        first: list[float] = []
+        repeat: list[float] = []
+        sessions = 0
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and sessions < 3:
+            started = client.post(
+                "/api/sessions",
+                json={"worker": "worker_anna", "goals": [{"goal": "1121", "count": 2}]},
+            )
+            if started.status_code != 202:
+                return f"  task completion: could not start a session ({started.text})"
+            session_id = started.json()["id"]
+            sessions += 1
+            seen: set[str] = set()
+            while time.monotonic() < deadline:
+                session = client.get(f"/api/sessions/{session_id}").json()
+                if session["status"] not in ("planning", "running", "stopping"):
+                    break
+                for task in session["current"]:
+                    if task["human"] and task["id"] not in seen:
+                        seen.add(task["id"])
+                        client.post(f"/api/tasks/{task['id']}/started")
+                        sent = time.perf_counter()
+                        client.post(f"/api/tasks/{task['id']}/completed")
+                        first.append(time.perf_counter() - sent)
+                        sent = time.perf_counter()
+                        client.post(f"/api/tasks/{task['id']}/completed")  # another device
+                        repeat.append(time.perf_counter() - sent)
+                time.sleep(0.01)
+    lines = [f"\ntask completion, {sessions} sessions of 2 pallets (one request at a time):"]
+    for label, values in (("first confirmation", first), ("repeat (second device)", repeat)):
+        lines.append(f"  {label:<30} n={len(values):<6} {_percentiles(values)}")
+    return "\n".join(lines)
+
+
+def _percentiles(values: list[float]) -> str:
+    ordered = sorted(values)
+    if not ordered:
+        return "no samples"
+    n = len(ordered)
+    p50, p99 = ordered[n // 2] * 1e3, ordered[min(n - 1, int(n * 0.99))] * 1e3
+    return f"p50 {p50:6.2f} ms  p99 {p99:6.2f} ms  max {ordered[-1] * 1e3:7.2f} ms"
 
 
 def main() -> None:

@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import gc
 import logging
 import sys
 import threading
@@ -14,14 +15,17 @@ from collections.abc import Callable
 from kbservice.auth import LoginThrottle, TokenStore, UserStore
 from kbservice.auth.demo import DemoWorker, create_demo_users, demo_users_banner
 from kbservice.auth.policy import Guard
+from kbservice.cell.hub import EventHub
 from kbservice.cell.knowledge import CellKnowledgeBase, LoadState, UploadOutcome
 from kbservice.cell.planning import Planning
 from kbservice.cell.plans import PlanBook
+from kbservice.cell.sessions import SessionManager, SessionOptions
 from kbservice.errors import InvalidOntologyError
 from kbservice.settings import Settings
 from kbservice.store.audit import AuditLog
 from kbservice.store.database import Database
 from kbservice.store.plans import PlanStore
+from kbservice.store.sessions import SessionStore
 
 _LOG = logging.getLogger(__name__)
 
@@ -44,7 +48,11 @@ class CellService:
         self.settings = settings
         self._announce = announce
         settings.data_dir.mkdir(parents=True, exist_ok=True)
-        self.database = Database(settings.records_db, synchronous=settings.synchronous)
+        self.database = Database(
+            settings.records_db,
+            synchronous=settings.synchronous,
+            append_synchronous=settings.audit_synchronous,
+        )
         self.users = UserStore(
             self.database,
             max_failures=settings.login_max_failures,
@@ -58,6 +66,20 @@ class CellService:
         self.knowledge = CellKnowledgeBase(settings)
         self.planning = Planning(self.knowledge, time_limit_s=settings.planner_time_limit_s)
         self.plans = PlanBook(self.planning, PlanStore(self.database))
+        self.session_store = SessionStore(self.database)
+        self.hub = EventHub()
+        self.sessions = SessionManager(
+            store=self.session_store,
+            plans=self.plans,
+            knowledge=self.knowledge,
+            hub=self.hub,
+            guard=self.guard,
+            options=SessionOptions(
+                time_scale=settings.time_scale,
+                planner_time_limit_s=settings.planner_time_limit_s,
+                no_show_timeout_s=settings.no_show_timeout_s,
+            ),
+        )
         self._started = threading.Event()
         self._ready = threading.Event()
         self._loader: threading.Thread | None = None
@@ -74,7 +96,12 @@ class CellService:
             self._start()
 
     def _start(self) -> None:
+        self.sessions.recover()
         self.knowledge.load()
+        # The knowledge base is hundreds of thousands of long-lived objects: keep them out of
+        # the collector's full passes, which otherwise stall requests for tens of milliseconds.
+        gc.collect()
+        gc.freeze()
         if self.knowledge.state is LoadState.READY and self.settings.demo_users:
             workers = [DemoWorker(w.iri, w.name) for w in self.knowledge.knowledge().workers]
             created = create_demo_users(self.users, workers)
@@ -94,7 +121,7 @@ class CellService:
         return outcome
 
     def _busy(self) -> str | None:
-        return None
+        return self.sessions.busy()
 
     @property
     def ready(self) -> bool:
@@ -110,6 +137,7 @@ class CellService:
         """Close the knowledge base and the records (after start-up finished)."""
         if self._loader is not None:
             self._loader.join()
+        self.sessions.close()
         self.knowledge.close()
         self.database.close()
         _LOG.info("cell service closed")

@@ -70,13 +70,23 @@ class Settings(BaseSettings):
         description="on first start (no users yet) create one user per worker, a supervisor and "
         "an integrator, with one-time passwords printed on the console",
     )
-    synchronous: Synchronous = Synchronous.FULL
+    synchronous: Synchronous = Field(
+        default=Synchronous.FULL, description="SQLite synchronous level of the records' writes"
+    )
+    audit_synchronous: Synchronous = Field(
+        default=Synchronous.NORMAL,
+        description="the same for audit rows of reads (committed before the answer; synced to "
+        "disk with the next full commit or checkpoint)",
+    )
     time_scale: float = Field(
         default=1.0,
         gt=0,
         description="simulated seconds per wall-clock second for sessions (demos and tests)",
     )
     planner_time_limit_s: float = Field(default=10.0, gt=0)
+    no_show_timeout_s: float = Field(
+        default=120.0, gt=0, description="a worker who has not started a task by then missed it"
+    )
     docs: bool = Field(default=True, description="serve the OpenAPI docs at /api/docs")
 
     @field_validator("ontologies", "cors_origins", "trusted_hosts", mode="before")

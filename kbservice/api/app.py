@@ -15,7 +15,16 @@ from fastapi.staticfiles import StaticFiles
 
 from kbservice.api.errors import install_error_handlers
 from kbservice.api.middleware import SecurityHeaders, TrustedHosts
-from kbservice.api.routes import audit, auth, health, knowledge, ontology, planning, workers
+from kbservice.api.routes import (
+    audit,
+    auth,
+    health,
+    knowledge,
+    ontology,
+    planning,
+    sessions,
+    workers,
+)
 from kbservice.service import CellService
 from kbservice.settings import Settings
 
@@ -56,7 +65,7 @@ def create_app(settings: Settings | None = None, *, service: CellService | None 
     )
     app.state.service = cell
     install_error_handlers(app)
-    for module in (auth, workers, knowledge, planning, ontology, audit, health):
+    for module in (auth, workers, knowledge, planning, sessions, ontology, audit, health):
         app.include_router(module.router)
     _mount_pages(app, docs=settings.docs)
     app.add_middleware(SecurityHeaders)

@@ -122,6 +122,29 @@ MIGRATIONS: tuple[str, ...] = (
 )
 
 
+def _commit_batch(connection: sqlite3.Connection, batch: list[_Pending]) -> None:
+    """Commit a batch in one transaction; if it fails, each row alone (errors to their callers)."""
+    try:
+        connection.execute("BEGIN IMMEDIATE")
+        try:
+            for entry in batch:
+                connection.execute(entry.sql, entry.parameters)
+        except BaseException:
+            connection.execute("ROLLBACK")
+            raise
+        connection.execute("COMMIT")
+    except Exception:
+        for entry in batch:
+            try:
+                connection.execute("BEGIN IMMEDIATE")
+                connection.execute(entry.sql, entry.parameters)
+                connection.execute("COMMIT")
+            except Exception as failure:  # handed to its caller
+                if connection.in_transaction:
+                    connection.execute("ROLLBACK")
+                entry.error = failure
+
+
 @dataclass
 class _Pending:
     """An append waiting for the group commit."""
@@ -135,9 +158,16 @@ class _Pending:
 class Database:
     """A SQLite file of operational records, opened with WAL and foreign keys on."""
 
-    def __init__(self, path: Path, *, synchronous: Synchronous = Synchronous.FULL) -> None:
+    def __init__(
+        self,
+        path: Path,
+        *,
+        synchronous: Synchronous = Synchronous.FULL,
+        append_synchronous: Synchronous = Synchronous.NORMAL,
+    ) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         self.path = path
+        self._append_synchronous = append_synchronous
         self._lock = threading.RLock()
         self._connection = sqlite3.connect(
             path, check_same_thread=False, isolation_level=None, timeout=10.0
@@ -177,10 +207,12 @@ class Database:
 
     def append(self, sql: str, parameters: Sequence[Any]) -> None:
         """Run one INSERT and return once it is committed, sharing the commit with concurrent
-        callers (group commit: one fsync for every row that arrived meanwhile).
+        callers (group commit).
 
-        For append-only rows written on hot paths (the audit of every profile read): with
-        `synchronous=FULL` a commit costs an fsync, and one per request would serialize them.
+        For append-only rows written on hot paths (the audit of every profile read). They are
+        committed by a connection of their own at `append_synchronous` (NORMAL by default:
+        durable when the process dies, synced to disk with the WAL at the next FULL commit or
+        checkpoint), because an fsync per read stalls every request queued behind it.
         """
         entry = _Pending(sql, tuple(parameters))
         with self._pending_lock:
@@ -195,28 +227,30 @@ class Database:
         if entry.error is not None:
             raise entry.error
 
+    def _open_appender(self) -> sqlite3.Connection:
+        # Its own connection, so appends neither wait for nor delay the other writes' fsyncs.
+        connection = sqlite3.connect(
+            self.path, check_same_thread=False, isolation_level=None, timeout=10.0
+        )
+        connection.execute(f"PRAGMA synchronous={self._append_synchronous.value.upper()}")
+        connection.execute("PRAGMA busy_timeout=10000")
+        return connection
+
     def _write_pending(self) -> None:
-        while True:
-            with self._pending_lock:
-                while not self._pending:
-                    if self._closed:
-                        return
-                    self._work.wait()
-                batch, self._pending = self._pending, []
-            try:
-                with self.transaction() as connection:
-                    for entry in batch:
-                        connection.execute(entry.sql, entry.parameters)
-            except Exception:
-                # One bad row must not fail the others: commit them one by one instead.
+        connection = self._open_appender()
+        try:
+            while True:
+                with self._pending_lock:
+                    while not self._pending:
+                        if self._closed:
+                            return
+                        self._work.wait()
+                    batch, self._pending = self._pending, []
+                _commit_batch(connection, batch)
                 for entry in batch:
-                    try:
-                        with self.transaction() as connection:
-                            connection.execute(entry.sql, entry.parameters)
-                    except Exception as failure:  # handed to its caller
-                        entry.error = failure
-            for entry in batch:
-                entry.done.set()
+                    entry.done.set()
+        finally:
+            connection.close()
 
     def execute(self, sql: str, parameters: Sequence[Any] = ()) -> int:
         """Run one write statement in its own committed transaction; return the rows changed."""

@@ -290,6 +290,14 @@ class SessionStore:
             )
         return EventRecord(session_id, seq, at, kind, plan_version, task_id, json.loads(text))
 
+    def last_seq(self, session_id: str) -> int:
+        """Return the sequence number of the session's latest event (0 without events)."""
+        row = self._db.fetch_one(
+            "SELECT COALESCE(MAX(seq), 0) AS seq FROM session_events WHERE session_id = ?",
+            (session_id,),
+        )
+        return 0 if row is None else int(row["seq"])
+
     def events(self, session_id: str, *, after: int = 0, limit: int = 1000) -> list[EventRecord]:
         """Return the session's events after sequence number `after`, in order."""
         rows = self._db.fetch_all(

@@ -20,6 +20,8 @@ STABLE_OPERATION_IDS = {
     "get_goal",
     "get_ontology",
     "get_performance_matrix",
+    "get_session",
+    "get_task",
     "get_task_implementation",
     "get_worker",
     "get_worker_performance",
@@ -30,11 +32,19 @@ STABLE_OPERATION_IDS = {
     "list_goal_functions",
     "list_goals",
     "list_locations",
+    "list_session_events",
+    "list_sessions",
     "list_workers",
     "login",
     "logout",
     "me",
     "ready",
+    "start_session",
+    "stop_session",
+    "stream_session_events",
+    "task_completed",
+    "task_failed",
+    "task_started",
     "update_preferences",
     "upload_ontology",
 }
@@ -65,7 +75,8 @@ def test_every_route_is_under_api_with_a_typed_success_response(openapi: dict[st
         success = next(v for k, v in operation["responses"].items() if k.startswith("2"))
         content = success.get("content", {})
         schema = next(iter(content.values()), {}).get("schema", {})
-        assert schema.get("$ref") or schema.get("type") == "array" or "image/svg+xml" in content, (
+        streamed = {"image/svg+xml", "text/event-stream"} & set(content)
+        assert schema.get("$ref") or schema.get("type") == "array" or streamed, (
             f"{method.upper()} {path} has no response model"
         )
 

@@ -16,8 +16,6 @@ def store(tmp_path: Path) -> SessionStore:
     return SessionStore(Database(tmp_path / "records.sqlite3"))
 
 
-
-
 def test_a_session_and_its_events_tasks_and_feedback(store: SessionStore) -> None:
     session = store.create(worker_iri="urn:w:anna", goals=[("1121", 2)], created_by="anna")
     assert session.status is SessionStatus.PLANNING and session.goals == (("1121", 2),)

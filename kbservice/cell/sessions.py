@@ -1,0 +1,477 @@
+"""Production sessions: the start signal (worker + goal batch) becomes a compiled, planned and
+executed shift, with every event recorded, streamed and learned from.
+
+One session runs on its own thread: plan (`PlanBook`), then `planner.executive.Executive` with
+the interface as its `HumanPort`, the robot stand-in as its `RobotPort` and the session clock.
+Its events are appended to the records before they are streamed; completed human tasks become
+performance records (`kbservice.learning`). A report from a device is committed before it is
+handed to the executive, so an acknowledged confirmation survives a crash.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from typing import Any
+
+from kbservice.auth.policy import Guard, WorkerAction
+from kbservice.cell.clock import ScaledClock
+from kbservice.cell.hub import EventHub
+from kbservice.cell.interface_port import InterfaceWorker
+from kbservice.cell.knowledge import CellKnowledgeBase
+from kbservice.cell.planning import BatchRequest, Objective
+from kbservice.cell.plans import LoadedPlan, PlanBook
+from kbservice.cell.standin import StandInRobot
+from kbservice.errors import ConflictError
+from kbservice.store.sessions import (
+    EventRecord,
+    Report,
+    SessionRecord,
+    SessionStatus,
+    SessionStore,
+    TaskRecord,
+    TaskStatus,
+    public_task_id,
+)
+from planner.domain import AgentKind
+from planner.executive import (
+    ExecutionEvent,
+    ExecutionSnapshot,
+    Executive,
+    ExecutiveOptions,
+    ShiftFinished,
+    ShiftStopped,
+    TaskCompleted,
+    TaskDispatched,
+    TaskEvent,
+    TaskFailed,
+    TaskStarted,
+    event_to_dict,
+)
+
+_LOG = logging.getLogger(__name__)
+
+#: Events that end a session's stream.
+FINAL_EVENTS = frozenset(
+    {"shift_finished", "shift_stopped", "session_failed", "session_interrupted"}
+)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SessionOptions:
+    """How sessions run: the clock's speed, the planner's limits, the executive's patience."""
+
+    time_scale: float = 1.0
+    planner_time_limit_s: float = 10.0
+    no_show_timeout_s: float = 120.0
+    max_active: int = 1
+
+
+@dataclass(frozen=True, slots=True)
+class FeedbackOutcome:
+    """What became of a device's report."""
+
+    task: TaskRecord
+    accepted: bool  # False: this report was already made (by this or another device)
+    detail: str
+
+
+@dataclass(frozen=True, slots=True)
+class SessionView:
+    """A session as its page shows it."""
+
+    record: SessionRecord
+    current: list[TaskRecord]  # requested or started, not ended
+    executed: list[TaskRecord]  # completed (a confirmed human task counts, even mid-crash)
+    snapshot: ExecutionSnapshot | None  # the executive's view while running here
+    last_event: int
+
+
+@dataclass
+class _Running:
+    """A session this process is running."""
+
+    record_id: str
+    thread: threading.Thread
+    port: InterfaceWorker
+    executive: Executive | None = None
+    stop_requested: str | None = None
+
+
+class SessionManager:
+    """Start, follow, stop sessions; take the devices' reports."""
+
+    def __init__(
+        self,
+        *,
+        store: SessionStore,
+        plans: PlanBook,
+        knowledge: CellKnowledgeBase,
+        hub: EventHub,
+        guard: Guard,
+        options: SessionOptions,
+    ) -> None:
+        self._store = store
+        self._plans = plans
+        self._knowledge = knowledge
+        self._hub = hub
+        self._guard = guard
+        self._options = options
+        self._lock = threading.Lock()
+        self._running: dict[str, _Running] = {}
+        self._closing = False
+
+    # --- life cycle -------------------------------------------------------------------------
+    def recover(self) -> list[SessionRecord]:
+        """Mark sessions left active by a previous process as interrupted; return them."""
+        interrupted = self._store.interrupt_active(
+            "the service stopped while the session was active; its executed tasks are kept"
+        )
+        for session in interrupted:
+            _LOG.warning("session %s was interrupted by a restart", session.id)
+        return interrupted
+
+    def busy(self) -> str | None:
+        """Return why the cell cannot change now (an active session), else None."""
+        active = self._store.active()
+        if active:
+            return f"session {active[0].id} is {active[0].status.value}"
+        return None
+
+    def close(self, *, timeout_s: float = 30.0) -> None:
+        """Stop every running session (robot first) and wait for them to end."""
+        with self._lock:
+            self._closing = True
+            running = list(self._running.values())
+        for entry in running:
+            self._request_stop(entry, "the service is shutting down", source="service")
+        for entry in running:
+            entry.thread.join(timeout_s)
+
+    # --- starting ---------------------------------------------------------------------------
+    def start(
+        self,
+        batch: BatchRequest,
+        *,
+        goals: tuple[tuple[str, int], ...],
+        objective: Objective,
+        time_limit_s: float | None,
+        created_by: str,
+    ) -> SessionRecord:
+        """Create a session and start planning it on its own thread."""
+        worker = self._knowledge.catalog().worker(batch.worker)
+        with self._lock:
+            if self._closing:
+                raise ConflictError("the service is shutting down", code="shutting-down")
+            if len(self._running) >= self._options.max_active:
+                current = next(iter(self._running))
+                raise ConflictError(
+                    f"the cell is busy with session {current}",
+                    code="cell-busy",
+                    hint=f"wait for it to end, or stop it (POST /api/sessions/{current}/stop)",
+                )
+            record = self._store.create(worker_iri=worker.iri, goals=goals, created_by=created_by)
+            port = InterfaceWorker()
+            thread = threading.Thread(
+                target=self._run,
+                args=(record.id,),
+                kwargs={
+                    "batch": batch,
+                    "goals": goals,
+                    "objective": objective,
+                    "time_limit_s": time_limit_s,
+                    "created_by": created_by,
+                    "port": port,
+                },
+                name=f"session-{record.id}",
+                daemon=True,
+            )
+            self._running[record.id] = _Running(record.id, thread, port)
+        self._append(record.id, "session_planning", 0, None, {"goals": [list(g) for g in goals]})
+        thread.start()
+        return record
+
+    def _run(
+        self,
+        session_id: str,
+        *,
+        batch: BatchRequest,
+        goals: tuple[tuple[str, int], ...],
+        objective: Objective,
+        time_limit_s: float | None,
+        created_by: str,
+        port: InterfaceWorker,
+    ) -> None:
+        try:
+            stored, plan, _, _ = self._plans.create(
+                batch,
+                goals=goals,
+                objective=objective,
+                time_limit_s=time_limit_s,
+                created_by=created_by,
+            )
+            self._store.update(session_id, plan_id=stored.id)
+            if not plan.status.has_plan:
+                self._fail(session_id, f"the planner found no plan: {plan.status.value}")
+                return
+            self._execute(session_id, self._plans.load(stored.id), port)
+        except Exception as error:  # the session fails; the service goes on
+            _LOG.exception("session %s failed", session_id)
+            self._fail(session_id, f"{type(error).__name__}: {error}")
+        finally:
+            with self._lock:
+                self._running.pop(session_id, None)
+            self._hub.close(session_id)
+
+    def _execute(self, session_id: str, loaded: LoadedPlan, port: InterfaceWorker) -> None:
+        from kbservice.learning import PerformanceLearner
+        from planner.solve import SolveOptions, solve
+
+        clock = ScaledClock(self._options.time_scale)
+
+        def replanner(domain: Any, problem: Any, *, time_limit: float) -> Any:
+            return solve(domain, problem, options=SolveOptions(time_limit=time_limit))
+
+        executive = Executive(
+            loaded.plan,
+            loaded.domain,
+            loaded.problem,
+            human=port,
+            robot=StandInRobot(clock, seed=hash(session_id) & 0xFFFF),
+            clock=clock,
+            replanner=replanner,
+            options=ExecutiveOptions(
+                no_show_timeout_s=self._options.no_show_timeout_s,
+                replan_time_limit_s=self._options.planner_time_limit_s,
+            ),
+        )
+        learner = self._knowledge.write(
+            lambda kb: PerformanceLearner(kb=kb, shift_start=datetime.now(UTC))
+        )
+        executive.bus.subscribe(self._recorder(session_id))
+        executive.bus.subscribe(self._learning(session_id, learner))
+        with self._lock:
+            entry = self._running[session_id]
+            entry.executive = executive
+            stop = entry.stop_requested
+        if stop is not None:
+            self._end(session_id, SessionStatus.STOPPED, stop)
+            return
+        self._store.update(session_id, status=SessionStatus.RUNNING, plan_version=1)
+        self._append(session_id, "session_running", 1, None, {"plan": loaded.stored.id})
+        result = executive.run()
+        status = SessionStatus.FINISHED if result.completed else SessionStatus.STOPPED
+        self._end(session_id, status, result.reason, plan_version=result.plan_version)
+
+    def _fail(self, session_id: str, reason: str) -> None:
+        self._store.update(session_id, status=SessionStatus.FAILED, reason=reason)
+        self._append(session_id, "session_failed", 0, None, {"reason": reason})
+
+    def _end(
+        self,
+        session_id: str,
+        status: SessionStatus,
+        reason: str,
+        *,
+        plan_version: int | None = None,
+    ) -> None:
+        if self._store.get(session_id).status.active:  # else the final event already ended it
+            self._store.update(session_id, status=status, reason=reason, plan_version=plan_version)
+        _LOG.info("session %s %s: %s", session_id, status.value, reason or "all goals done")
+
+    # --- events -----------------------------------------------------------------------------
+    def _append(
+        self,
+        session_id: str,
+        kind: str,
+        plan_version: int,
+        task_id: str | None,
+        data: dict[str, Any],
+    ) -> EventRecord:
+        record = self._store.append_event(session_id, kind, plan_version, task_id, data)
+        self._hub.publish(record)
+        return record
+
+    def _recorder(self, session_id: str) -> Callable[[ExecutionEvent], None]:
+        """Return the subscriber that keeps the task table and the event records."""
+
+        def record(event: ExecutionEvent) -> None:
+            data = event_to_dict(event)
+            task_id = None
+            if isinstance(event, TaskEvent):
+                task_id = public_task_id(session_id, event.task_id)
+                data["task"] = task_id
+                self._track(session_id, event, task_id)
+            if isinstance(event, ShiftFinished):
+                self._store.update(
+                    session_id, status=SessionStatus.FINISHED, plan_version=event.plan_version
+                )
+            elif isinstance(event, ShiftStopped):
+                self._store.update(
+                    session_id,
+                    status=SessionStatus.STOPPED,
+                    plan_version=event.plan_version,
+                    reason=event.reason,
+                )
+            elif event.plan_version:
+                self._store.update(session_id, plan_version=event.plan_version)
+            self._append(session_id, event.kind, event.plan_version, task_id, data)
+
+        return record
+
+    def _track(self, session_id: str, event: TaskEvent, task_id: str) -> None:
+        if isinstance(event, TaskDispatched):
+            self._store.add_task(
+                session_id=session_id,
+                executive_id=event.task_id,
+                human=event.agent_kind is AgentKind.HUMAN,
+                agent=event.agent,
+                value=event.value,
+                function=event.function,
+                plan_version=event.plan_version,
+                requested_s=event.time_s,
+                expected_s=event.expected_s,
+            )
+        elif isinstance(event, TaskStarted):
+            self._store.set_task_status(task_id, TaskStatus.STARTED, started_s=event.time_s)
+        elif isinstance(event, TaskCompleted):
+            self._store.set_task_status(
+                task_id, TaskStatus.COMPLETED, started_s=event.started_s, ended_s=event.time_s
+            )
+        elif isinstance(event, TaskFailed) and event.failure.value != "overrun":
+            self._store.set_task_status(task_id, TaskStatus.FAILED, ended_s=event.time_s)
+
+    def _learning(self, session_id: str, learner: Any) -> Callable[[ExecutionEvent], None]:
+        """Return the subscriber that turns human tasks into performance records (and audits
+        each write to the worker's history)."""
+
+        def learn(event: ExecutionEvent) -> None:
+            human = isinstance(event, TaskEvent) and event.agent_kind is AgentKind.HUMAN
+            if not (human or isinstance(event, ShiftFinished | ShiftStopped)):
+                return
+            self._knowledge.write(lambda kb: learner(event))
+            if human and isinstance(event, TaskCompleted | TaskFailed):
+                self._guard.record(
+                    actor="executive",
+                    role="service",
+                    action=WorkerAction.RECORD_PERFORMANCE,
+                    worker_iri=event.agent,
+                    detail=f"{session_id} {event.kind} {event.value}",
+                )
+
+        return learn
+
+    # --- following --------------------------------------------------------------------------
+    def view(self, session_id: str) -> SessionView:
+        """Return a session with its tasks, what it executed and, if running, what comes next."""
+        session = self._store.get(session_id)
+        tasks = self._store.tasks(session_id)
+        confirmed = {
+            f.task_id for f in self._store.feedback(session_id) if f.report is Report.COMPLETED
+        }
+        executed = [
+            t for t in tasks if t.status is TaskStatus.COMPLETED or (t.human and t.id in confirmed)
+        ]
+        executed.sort(key=lambda t: (t.ended_s is None, t.ended_s or 0.0, t.seq))
+        return SessionView(
+            record=session,
+            current=[t for t in tasks if t.status in (TaskStatus.REQUESTED, TaskStatus.STARTED)]
+            if session.status.active
+            else [],
+            executed=executed,
+            snapshot=self.snapshot(session_id) if session.status.active else None,
+            last_event=self._store.last_seq(session_id),
+        )
+
+    def snapshot(self, session_id: str) -> ExecutionSnapshot | None:
+        """Return the executive's view of a running session (None when not running here)."""
+        with self._lock:
+            entry = self._running.get(session_id)
+            executive = entry.executive if entry else None
+        return None if executive is None else executive.snapshot()
+
+    # --- stopping ---------------------------------------------------------------------------
+    def stop(self, session_id: str, *, by: str) -> SessionRecord:
+        """Ask a running session to stop (robot first); return its record."""
+        session = self._store.get(session_id)
+        if not session.status.active:
+            raise ConflictError(
+                f"session {session_id} has already ended ({session.status.value})",
+                code="session-ended",
+                hint="start a new session (POST /api/sessions)",
+            )
+        with self._lock:
+            entry = self._running.get(session_id)
+        if entry is None:
+            raise ConflictError(
+                f"session {session_id} is not running in this service",
+                code="session-not-running",
+            )
+        self._store.update(session_id, status=SessionStatus.STOPPING)
+        self._request_stop(entry, f"stopped by {by}", source=by)
+        return self._store.get(session_id)
+
+    def _request_stop(self, entry: _Running, reason: str, *, source: str) -> None:
+        with self._lock:
+            entry.stop_requested = reason
+            executive = entry.executive
+        if executive is not None:
+            executive.request_stop(reason, source=source)
+
+    # --- feedback ---------------------------------------------------------------------------
+    def report(
+        self,
+        task_id: str,
+        report: Report,
+        *,
+        actor: str,
+        accuracy: float | None = None,
+        reason: str = "",
+        cannot_do: bool = False,
+    ) -> FeedbackOutcome:
+        """Commit a device's report on a human task, then hand it to the executive (a failure
+        with `cannot_do` asks for someone else to do the task)."""
+        task = self._store.task(task_id)
+        session = self._store.get(task.session_id)
+        if not task.human:
+            raise ConflictError(
+                f"task {task_id} is the robot's: only the robot reports on it",
+                code="robot-task",
+            )
+        if not session.status.active:
+            raise ConflictError(
+                f"session {session.id} has ended ({session.status.value}); task {task_id} can "
+                "no longer be reported on",
+                code="session-ended",
+            )
+        with self._lock:
+            entry = self._running.get(session.id)
+        if (
+            entry is None
+            or entry.port.cancelled(task.executive_id)
+            or (task.status is TaskStatus.CANCELLED)
+        ):
+            raise ConflictError(
+                f"task {task_id} was withdrawn (the plan changed or the session is stopping)",
+                code="task-withdrawn",
+                hint="GET /api/sessions/{id} shows the current task",
+            )
+        if task.status in (TaskStatus.COMPLETED, TaskStatus.FAILED):
+            return FeedbackOutcome(task, False, f"task {task_id} has already {task.status.value}")
+        if not self._store.record_feedback(
+            task, report, actor=actor, accuracy=accuracy, reason=reason
+        ):
+            return FeedbackOutcome(
+                task, False, f"task {task_id} was already reported {report.value}"
+            )
+        kind = "cannot_do" if report is Report.FAILED and cannot_do else report.value
+        entry.port.report(task.executive_id, kind, accuracy=accuracy, reason=reason)
+        return FeedbackOutcome(self._store.task(task_id), True, f"{report.value} recorded")
+
+
+def is_final(kind: str) -> bool:
+    """Return whether an event ends its session's stream."""
+    return kind in FINAL_EVENTS
