@@ -169,3 +169,69 @@ def test_a_reconnecting_client_continues_where_it_left_off(cell: Cell) -> None:
             rest,
         )
     assert [e["seq"] for e in rest] == [e["seq"] for e in everything if e["seq"] > middle]
+
+
+def test_a_stop_halts_the_robot_first_and_the_cell_stays_consistent(cell: Cell) -> None:
+    bruno = cell.login("bruno")
+    started = cell.client.post(
+        "/api/sessions", headers=bruno, json={"worker": "Bruno", "goals": [{"goal": "1121"}]}
+    )
+    assert started.status_code == 202, started.text
+    session_id = started.json()["id"]
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        session = cell.client.get(f"/api/sessions/{session_id}", headers=bruno).json()
+        if session["status"] == "running" and session["current"]:
+            break
+        assert session["status"] in ACTIVE, session
+        time.sleep(0.02)
+    # While a session runs: no second session, no ontology swap.
+    busy = cell.client.post(
+        "/api/sessions",
+        headers=cell.login("anna"),
+        json={"worker": "Anna", "goals": [{"goal": "0218"}]},
+    )
+    _error(busy, 409, "cell-busy")
+    upload = cell.client.post(
+        "/api/ontology",
+        content=b"@prefix : <https://example.org/x#> . :a :b :c .",
+        headers={**cell.login("integrator"), "content-type": "text/turtle"},
+    )
+    assert _error(upload, 409, "cell-busy")["detail"].endswith(f"session {session_id} is running")
+    stopping = cell.client.post(
+        f"/api/sessions/{session_id}/stop", headers=cell.login("supervisor")
+    )
+    assert stopping.status_code == 200 and stopping.json()["status"] in ("stopping", "stopped")
+    while time.monotonic() < deadline:
+        session = cell.client.get(f"/api/sessions/{session_id}", headers=bruno).json()
+        if session["status"] not in ACTIVE:
+            break
+        time.sleep(0.02)
+    assert session["status"] == "stopped" and "supervisor" in session["reason"]
+    kinds = [
+        e["kind"]
+        for e in cell.client.get(f"/api/sessions/{session_id}/history", headers=bruno).json()
+    ]
+    assert kinds.index("robot_halted") < kinds.index("shift_stopped") == len(kinds) - 1
+    again = cell.client.post(f"/api/sessions/{session_id}/stop", headers=bruno)
+    _error(again, 409, "session-ended")
+
+
+def test_finished_sessions_stay_readable_after_a_restart(
+    tmp_path: Path, service_cache: Path
+) -> None:
+    settings = cell_settings(tmp_path, service_cache, time_scale=50)
+    with start_cell(settings) as first:
+        carla = first.login("carla")
+        session_id = first.client.post(
+            "/api/sessions", headers=carla, json={"worker": "Carla", "goals": [{"goal": "0218"}]}
+        ).json()["id"]
+        finished, confirmed, _ = run_session(first, carla, session_id)
+        assert finished["status"] == "finished"
+        passwords = first.passwords
+    with start_cell(settings) as second:
+        carla = second.login("carla", passwords["carla"])
+        again = second.client.get(f"/api/sessions/{session_id}", headers=carla).json()
+        assert again["status"] == "finished"
+        assert [t["id"] for t in again["executed"]] == [t["id"] for t in finished["executed"]]
+        assert {t["id"] for t in again["executed"] if t["human"]} == set(confirmed)
