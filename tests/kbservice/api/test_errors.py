@@ -69,3 +69,19 @@ def test_the_worker_page_and_the_offline_api_docs_are_served(shared_cell: Cell) 
         assert docs.status_code == 200 and "/api/docs/static/swagger-ui-bundle.js" in docs.text
         assert "cdn" not in docs.text.lower()
         assert client.get("/api/docs/static/swagger-ui-bundle.js").status_code == 200
+
+
+def test_cors_is_off_by_default_and_follows_the_settings(
+    tmp_path: Path, service_cache: Path
+) -> None:
+    origin = "http://tablet.station-3.local"
+    preflight = {"Origin": origin, "Access-Control-Request-Method": "GET"}
+    for origins, allowed in (((), False), ((origin,), True)):
+        settings = cell_settings(
+            tmp_path / str(allowed), service_cache, demo_users=False, cors_origins=origins
+        )
+        app = create_app(settings, service=CellService(settings, announce=lambda _: None))
+        with TestClient(app) as client:
+            response = client.options("/api/goals", headers=preflight)
+            assert (response.headers.get("access-control-allow-origin") == origin) is allowed
+            assert client.get("/api/health", headers={"Origin": origin}).status_code == 200
