@@ -7,6 +7,7 @@ write method commits before it returns, so a 2xx sent after it cannot lose the w
 
 from __future__ import annotations
 
+import logging
 import sqlite3
 import threading
 from collections.abc import Iterator, Sequence
@@ -16,6 +17,8 @@ from pathlib import Path
 from typing import Any
 
 from kbservice.settings import Synchronous
+
+_LOG = logging.getLogger(__name__)
 
 #: Schema migrations, applied in order; PRAGMA user_version counts the ones applied.
 MIGRATIONS: tuple[str, ...] = (
@@ -183,6 +186,11 @@ class Database:
         self._work = threading.Condition(self._pending_lock)
         self._writer: threading.Thread | None = None
         self._closed = False
+        self._stopping = threading.Event()
+        self._checkpointer = threading.Thread(
+            target=self._checkpoint_periodically, name="records-checkpoint", daemon=True
+        )
+        self._checkpointer.start()
 
     def _migrate(self) -> None:
         with self._lock:
@@ -234,7 +242,25 @@ class Database:
         )
         connection.execute(f"PRAGMA synchronous={self._append_synchronous.value.upper()}")
         connection.execute("PRAGMA busy_timeout=10000")
+        # A checkpoint fsyncs the database file; the appender leaves them to the checkpointer
+        # thread, so no read waits for one.
+        connection.execute("PRAGMA wal_autocheckpoint=0")
         return connection
+
+    def _checkpoint_periodically(self, every_s: float = 5.0) -> None:
+        """Fold the WAL into the database file now and then, off the request path."""
+        connection: sqlite3.Connection | None = None
+        try:
+            while not self._stopping.wait(every_s):
+                if connection is None:
+                    connection = sqlite3.connect(self.path, check_same_thread=False, timeout=10.0)
+                    connection.execute("PRAGMA busy_timeout=10000")
+                connection.execute("PRAGMA wal_checkpoint(PASSIVE)")
+        except sqlite3.Error:
+            _LOG.warning("the records' checkpointer stopped", exc_info=True)
+        finally:
+            if connection is not None:
+                connection.close()
 
     def _write_pending(self) -> None:
         connection = self._open_appender()
@@ -275,5 +301,7 @@ class Database:
             self._work.notify()
         if self._writer is not None:
             self._writer.join()
+        self._stopping.set()
+        self._checkpointer.join()
         with self._lock:
             self._connection.close()
