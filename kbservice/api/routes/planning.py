@@ -12,7 +12,7 @@ from kbservice.api.schemas.planning import (
     CompileCreate,
     PlanCreate,
     PlanPublic,
-    compilation_public,
+    compilation_json,
     plan_public,
 )
 from kbservice.auth.policy import WorkerAction
@@ -28,9 +28,7 @@ router = APIRouter(prefix="/api", tags=["planning"])
     responses=errors(400, 401, 403, 404),
     summary="Compile a goal batch for a worker into a planning domain and problem",
 )
-def compile_batch(
-    request: CompileCreate, user: CurrentUser, service: ServiceDep
-) -> CompilationPublic:
+def compile_batch(request: CompileCreate, user: CurrentUser, service: ServiceDep) -> Response:
     """Return the domain (JSON or DDL) with the worker's personalized durations, the problem,
     the diagnostics and how each duration was derived. A knowledge base that cannot be
     compiled is 422 naming the IRIs and the fix."""
@@ -38,7 +36,7 @@ def compile_batch(
     worker = catalog.worker(request.worker)
     service.guard.check(user, WorkerAction.COMPILE, worker.iri)
     compiled = service.planning.compile(request.batch())
-    return compilation_public(
+    body = compilation_json(
         catalog,
         worker.iri,
         compiled.result,
@@ -46,6 +44,7 @@ def compile_batch(
         include_trace=request.include_trace,
         seconds=compiled.seconds,
     )
+    return Response(body, media_type="application/json")
 
 
 @router.post(

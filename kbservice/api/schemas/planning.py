@@ -155,6 +155,34 @@ class PlanPublic(Public):
 
 
 # --- conversions --------------------------------------------------------------------------------
+def compilation_json(
+    catalog: Catalog,
+    worker_iri: str,
+    result: compiler.CompilationResult,
+    *,
+    fmt: Literal["json", "ddl"],
+    include_trace: bool,
+    seconds: float,
+) -> str:
+    """Return a compile answer as `CompilationPublic` JSON text.
+
+    The domain (often 100 kB or more) and the trace are already JSON text: they are spliced in
+    rather than parsed into Python objects and serialized again, which took most of a compile
+    request's time.
+    """
+    from planner.domain import domain_to_json
+
+    public = compilation_public(
+        catalog, worker_iri, result, fmt=fmt, include_trace=False, seconds=seconds
+    )
+    text = public.model_dump_json()
+    if fmt == "json":
+        text = text.replace('"domain":null', '"domain":' + domain_to_json(result.domain), 1)
+    if include_trace:
+        text = text.replace('"trace":null', '"trace":' + result.trace.to_json(), 1)
+    return text
+
+
 def compilation_public(
     catalog: Catalog,
     worker_iri: str,
@@ -164,14 +192,14 @@ def compilation_public(
     include_trace: bool,
     seconds: float,
 ) -> CompilationPublic:
-    """Return a compile answer."""
-    from planner.domain import domain_to_json, problem_to_json, write_ddl
+    """Return a compile answer (the domain only in DDL form; `compilation_json` adds JSON)."""
+    from planner.domain import problem_to_json, write_ddl
 
     domain = result.domain
     return CompilationPublic(
         worker=ref(catalog, worker_iri),
         format=fmt,
-        domain=json.loads(domain_to_json(domain)) if fmt == "json" else None,
+        domain=None,
         ddl=write_ddl(domain) if fmt == "ddl" else None,
         problem=json.loads(problem_to_json(result.problem)),
         trace=json.loads(result.trace.to_json()) if include_trace else None,
