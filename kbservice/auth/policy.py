@@ -77,6 +77,26 @@ class Guard:
             outcome=AuditOutcome.ALLOWED if allowed else AuditOutcome.DENIED,
             detail=detail,
         )
+        self._refuse_unless(allowed, user, action, worker_iri)
+
+    async def check_async(
+        self, user: User, action: WorkerAction, worker_iri: str | None, *, detail: str = ""
+    ) -> None:
+        """`check` for a coroutine."""
+        allowed = may(user, action, worker_iri)
+        await self._audit.record_async(
+            actor=user.username,
+            role=user.role.value,
+            action=action.value,
+            subject=worker_iri or "*",
+            outcome=AuditOutcome.ALLOWED if allowed else AuditOutcome.DENIED,
+            detail=detail,
+        )
+        self._refuse_unless(allowed, user, action, worker_iri)
+
+    def _refuse_unless(
+        self, allowed: bool, user: User, action: WorkerAction, worker_iri: str | None
+    ) -> None:
         if not allowed:
             whose = f"worker {_local(worker_iri)}" if worker_iri else "all workers"
             raise ForbiddenError(

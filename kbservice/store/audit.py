@@ -30,6 +30,19 @@ class AuditEntry:
     detail: str
 
 
+_INSERT = (
+    "INSERT INTO audit (at, actor, role, action, subject, outcome, detail) "
+    "VALUES (?, ?, ?, ?, ?, ?, ?)"
+)
+
+
+def _row(
+    *, actor: str, role: str, action: str, subject: str, outcome: AuditOutcome, detail: str
+) -> tuple[str, ...]:
+    at = datetime.now(UTC).isoformat(timespec="milliseconds")
+    return (at, actor, role, action, subject, outcome.value, detail)
+
+
 class AuditLog:
     """Append-only; each entry is committed before the access it records is answered."""
 
@@ -49,16 +62,37 @@ class AuditLog:
         """Append one entry (never a secret: callers pass names, IRIs and counts only); it is
         committed when this returns."""
         self._db.append(
-            "INSERT INTO audit (at, actor, role, action, subject, outcome, detail) "
-            "VALUES (?, ?, ?, ?, ?, ?, ?)",
-            (
-                datetime.now(UTC).isoformat(timespec="milliseconds"),
-                actor,
-                role,
-                action,
-                subject,
-                outcome.value,
-                detail,
+            _INSERT,
+            _row(
+                actor=actor,
+                role=role,
+                action=action,
+                subject=subject,
+                outcome=outcome,
+                detail=detail,
+            ),
+        )
+
+    async def record_async(
+        self,
+        *,
+        actor: str,
+        role: str,
+        action: str,
+        subject: str,
+        outcome: AuditOutcome = AuditOutcome.ALLOWED,
+        detail: str = "",
+    ) -> None:
+        """`record` for a coroutine (the event loop goes on while the row is committed)."""
+        await self._db.append_async(
+            _INSERT,
+            _row(
+                actor=actor,
+                role=role,
+                action=action,
+                subject=subject,
+                outcome=outcome,
+                detail=detail,
             ),
         )
 

@@ -7,10 +7,11 @@ write method commits before it returns, so a 2xx sent after it cannot lose the w
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import sqlite3
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -156,6 +157,7 @@ class _Pending:
     parameters: tuple[Any, ...]
     done: threading.Event = field(default_factory=threading.Event)
     error: Exception | None = None
+    notify: Callable[[], object] | None = None  # an async caller's wake-up
 
 
 class Database:
@@ -223,6 +225,27 @@ class Database:
         checkpoint), because an fsync per read stalls every request queued behind it.
         """
         entry = _Pending(sql, tuple(parameters))
+        self._enqueue(entry)
+        entry.done.wait()
+        if entry.error is not None:
+            raise entry.error
+
+    async def append_async(self, sql: str, parameters: Sequence[Any]) -> None:
+        """`append` for a coroutine: awaits the commit without blocking its event loop."""
+        loop = asyncio.get_running_loop()
+        committed: asyncio.Future[None] = loop.create_future()
+
+        def resolve() -> None:
+            if not committed.done():
+                committed.set_result(None)
+
+        entry = _Pending(sql, tuple(parameters), notify=lambda: loop.call_soon_threadsafe(resolve))
+        self._enqueue(entry)
+        await committed
+        if entry.error is not None:
+            raise entry.error
+
+    def _enqueue(self, entry: _Pending) -> None:
         with self._pending_lock:
             self._pending.append(entry)
             if self._writer is None or not self._writer.is_alive():
@@ -231,9 +254,6 @@ class Database:
                 )
                 self._writer.start()
             self._work.notify()
-        entry.done.wait()
-        if entry.error is not None:
-            raise entry.error
 
     def _open_appender(self) -> sqlite3.Connection:
         # Its own connection, so appends neither wait for nor delay the other writes' fsyncs.
@@ -275,6 +295,8 @@ class Database:
                 _commit_batch(connection, batch)
                 for entry in batch:
                     entry.done.set()
+                    if entry.notify is not None:
+                        entry.notify()
         finally:
             connection.close()
 

@@ -47,11 +47,12 @@ def list_workers(user: CurrentUser, service: ServiceDep) -> list[WorkerSummary]:
     responses=errors(401, 403, 404),
     summary="A worker's profile (the worker themself or a supervisor)",
 )
-def get_worker(worker_id: str, user: CurrentUser, service: ServiceDep) -> WorkerProfilePublic:
+async def get_worker(worker_id: str, user: CurrentUser, service: ServiceDep) -> WorkerProfilePublic:
     """Return the profile: expertise, preferences, capabilities (`get_worker_profile`)."""
+    # On the event loop: a snapshot read and an audit row whose commit is awaited, no thread.
     catalog = service.knowledge.catalog()
     worker = catalog.worker(worker_id)
-    service.guard.check(user, WorkerAction.READ_PROFILE, worker.iri)
+    await service.guard.check_async(user, WorkerAction.READ_PROFILE, worker.iri)
     return worker_profile(catalog, worker)
 
 

@@ -61,3 +61,23 @@ def test_group_commit_commits_every_append_before_returning(tmp_path: Path) -> N
     with pytest.raises(Exception, match="no such table"):
         database.append("INSERT INTO nowhere VALUES (?)", (1,))
     database.close()
+
+
+def test_an_async_append_is_committed_when_awaited(tmp_path: Path) -> None:
+    import asyncio
+    import sqlite3
+
+    path = tmp_path / "r.sqlite3"
+    database = Database(path)
+    sql = (
+        "INSERT INTO audit (at, actor, role, action, subject, outcome) "
+        "VALUES (?, 'a', 'r', 'x', 's', 'allowed')"
+    )
+
+    async def main() -> None:
+        await asyncio.gather(*(database.append_async(sql, (str(i),)) for i in range(20)))
+
+    asyncio.run(main())
+    with sqlite3.connect(path) as other:
+        assert other.execute("SELECT COUNT(*) FROM audit").fetchone()[0] == 20
+    database.close()
