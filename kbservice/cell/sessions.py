@@ -163,6 +163,7 @@ class SessionManager:
     ) -> SessionRecord:
         """Create a session and start planning it on its own thread."""
         worker = self._knowledge.catalog().worker(batch.worker)
+        self._finish_ended()
         with self._lock:
             if self._closing:
                 raise ConflictError("the service is shutting down", code="shutting-down")
@@ -193,6 +194,15 @@ class SessionManager:
         self._append(record.id, "session_planning", 0, None, {"goals": [list(g) for g in goals]})
         thread.start()
         return record
+
+    def _finish_ended(self, timeout_s: float = 10.0) -> None:
+        """Wait for sessions that have ended but whose thread is still winding down (learning
+        from the last events): a client that saw `shift_finished` may start the next one."""
+        with self._lock:
+            winding = [e for e in self._running.values() if e.executive is not None]
+        for entry in winding:
+            if not self._store.get(entry.record_id).status.active:
+                entry.thread.join(timeout_s)
 
     def _run(
         self,

@@ -228,6 +228,12 @@ def test_finished_sessions_stay_readable_after_a_restart(
         ).json()["id"]
         finished, confirmed, _ = run_session(first, carla, session_id)
         assert finished["status"] == "finished"
+        # The next session may start as soon as the last one is seen finished.
+        following = first.client.post(
+            "/api/sessions", headers=carla, json={"worker": "Carla", "goals": [{"goal": "0218"}]}
+        )
+        assert following.status_code == 202, following.text
+        first.client.post(f"/api/sessions/{following.json()['id']}/stop", headers=carla)
         passwords = first.passwords
     with start_cell(settings) as second:
         carla = second.login("carla", passwords["carla"])
