@@ -181,7 +181,7 @@ def test_a_stop_halts_the_robot_first_and_the_cell_stays_consistent(cell: Cell) 
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         session = cell.client.get(f"/api/sessions/{session_id}", headers=bruno).json()
-        if session["status"] == "running" and session["current"]:
+        if session["status"] == "running" and any(t["human"] for t in session["current"]):
             break
         assert session["status"] in ACTIVE, session
         time.sleep(0.02)
@@ -198,6 +198,18 @@ def test_a_stop_halts_the_robot_first_and_the_cell_stays_consistent(cell: Cell) 
         headers={**cell.login("integrator"), "content-type": "text/turtle"},
     )
     assert _error(upload, 409, "cell-busy")["detail"].endswith(f"session {session_id} is running")
+    # A mistake: the executive hears it once and repairs the plan (the task is done again).
+    human = next(t for t in session["current"] if t["human"])
+    failed = cell.client.post(
+        f"/api/tasks/{human['id']}/failed", headers=bruno, json={"reason": "dropped the part"}
+    )
+    assert failed.status_code == 200 and failed.json()["accepted"] is True, failed.text
+    failures: list[dict[str, Any]] = []
+    while time.monotonic() < deadline and not failures:
+        history = cell.client.get(f"/api/sessions/{session_id}/history", headers=bruno).json()
+        failures = [e for e in history if e["kind"] == "task_failed" and e["task"] == human["id"]]
+        time.sleep(0.02)
+    assert failures and failures[0]["data"]["failure"] == "human_failure"
     stopping = cell.client.post(
         f"/api/sessions/{session_id}/stop", headers=cell.login("supervisor")
     )
