@@ -6,6 +6,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import cast
 
 from ortools.sat.python import cp_model
 
@@ -208,9 +209,7 @@ def _sequential(
     warmup.parameters.max_deterministic_time = options.warmup
     best = _solve(pm, warmup, recorder)
     if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
-        first = _solver(options, 0.4 * remaining(), "default_lp")
-        first.parameters.stop_after_first_solution = True
-        best = _merge(best, _solve(pm, first, recorder))
+        best = _merge(best, _first_plan(pm, options, 0.5 * remaining(), recorder))
     # Objective lower-bound search proves assignment-like optima fast; on models with many
     # unification choices the LP-based search does better, so it goes first there.
     merges = sum(len(v.merges) for v in pm.vars)
@@ -231,6 +230,31 @@ def _sequential(
             result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
         best = _merge(best, result)
     return best
+
+
+def _first_plan(
+    pm: PlanningModel, options: SolveOptions, time_limit: float, recorder: _Recorder
+) -> _Result:
+    """Look for any plan with a constructive search: alternatives in order, earliest starts.
+
+    The search follows a decision strategy (the first alternative of each choice, then each
+    start at its earliest) with light presolve; large compiled batches get their first plan this
+    way in seconds where the general searches may find none within the time limit.
+    """
+    model = pm.model
+    literals = [cast(cp_model.IntVar, literal) for entry in pm.vars for literal in entry.rules]
+    model.add_decision_strategy(literals, cp_model.CHOOSE_FIRST, cp_model.SELECT_MAX_VALUE)
+    model.add_decision_strategy(
+        [entry.start for entry in pm.vars], cp_model.CHOOSE_LOWEST_MIN, cp_model.SELECT_MIN_VALUE
+    )
+    solver = _solver(options, time_limit, "fixed")
+    solver.parameters.stop_after_first_solution = True
+    solver.parameters.cp_model_probing_level = 0
+    solver.parameters.symmetry_level = 0
+    try:
+        return _solve(pm, solver, recorder)
+    finally:
+        model.proto.search_strategy.clear()  # the other phases search their own way
 
 
 def _merge(best: _Result, new: _Result) -> _Result:
@@ -260,7 +284,7 @@ def run_stage(
 
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
-    and settles small problems), a first plan by the LP-based search if there is none yet, then
+    and settles small problems), a constructive first plan if there is none yet, then
     two proof phases capped by the best plan: objective lower-bound search (with CP-SAT's
     symmetry reasoning in search, which identical pallets need) and the LP-based search, each
     with half the time left. More workers run CP-SAT's own portfolio.
