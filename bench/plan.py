@@ -6,6 +6,8 @@ Families (planner.examples):
 - `shift`: the same, but each chain holds its position throughout (like a pallet at a LUS
   working position), so chains on one position run back to back: a harder, shift-like family.
 - `lus`: loading/unloading-station batches of 1-4 pallets (the case study's structure).
+- `compiled`: `ontologies/lus_cell.owl` compiled by `compiler` (needs Java for the reasoner):
+  batches of 1-4 pallets for each of the three workers, and shifts of 4-20 pallets.
 
 More cases (e.g. LUS shifts compiled from the ontology) plug in through `run_case`, which takes
 a Domain and a Problem:
@@ -84,6 +86,29 @@ def run_case(
     )
 
 
+def compiled_cases() -> list[tuple[str, Domain, Problem]]:
+    """Return the case study compiled from the ontology: batches per worker, then shifts."""
+    import compiler
+    import soho
+
+    root = Path(__file__).resolve().parents[1]
+    kb = soho.load(root / "ontologies" / "lus_cell.owl")
+    kb.reason()
+    knowledge = kb.knowledge()
+    kb.close()
+    cell = compiler.Compiler(knowledge)
+    batch = ["0218", "1121", "1122", "1121"]
+    cases = []
+    for worker in ("worker_anna", "worker_bruno", "worker_carla"):
+        for pallets in (1, 2, 3, 4):
+            result = cell.compile(batch[:pallets], worker)
+            cases.append((f"lus_cell {worker} {pallets}", result.domain, result.problem))
+    for pallets in (4, 8, 12, 16, 20):
+        result = cell.compile([batch[i % 4] for i in range(pallets)], "worker_bruno")
+        cases.append((f"lus_cell shift {pallets}", result.domain, result.problem))
+    return cases
+
+
 def _fmt(value: float | None, digits: int = 2) -> str:
     return "—" if value is None else f"{value:.{digits}f}"
 
@@ -115,7 +140,7 @@ def main() -> int:
         "--families",
         nargs="+",
         default=["assignment", "shift", "lus"],
-        choices=["assignment", "shift", "lus"],
+        choices=["assignment", "shift", "lus", "compiled"],
     )
     parser.add_argument("--quick", action="store_true", help="sizes 4 10 25, one seed")
     parser.add_argument("--json", type=Path, help="also write the rows as JSON")
@@ -135,6 +160,19 @@ def main() -> int:
         return 10.0 if size <= 50 else 30.0
 
     for family in args.families:
+        if family == "compiled":
+            for name, domain, problem in compiled_cases():
+                rows.append(
+                    run_case(
+                        name,
+                        domain,
+                        problem,
+                        time_limit=args.time_limit or 10.0,
+                        workers=args.workers,
+                    )
+                )
+                print_table(rows[-1:], header=False)
+            continue
         if family == "lus":
             for pallets in (1, 2, 3, 4):
                 domain, problem = lus_domain(pallets)

@@ -210,10 +210,11 @@ def _sequential(
     best = _solve(pm, warmup, recorder)
     if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
         best = _merge(best, _first_plan(pm, options, 0.5 * remaining(), recorder))
-    # Objective lower-bound search proves assignment-like optima fast; on models with many
-    # unification choices the LP-based search does better, so it goes first there.
+    # Objective lower-bound search proves assignment-like optima fast; CP-SAT's own portfolio
+    # (with large-neighbourhood search) improves big schedules and copes with many unification
+    # choices, where it goes first.
     merges = sum(len(v.merges) for v in pm.vars)
-    proofs = [("objective_lb_search", 4), ("default_lp", 2)]
+    proofs: list[tuple[str | None, int]] = [("objective_lb_search", 4), (None, 2)]
     if merges > len(pm.vars):
         proofs.reverse()
     for k, (subsolver, symmetry) in enumerate(proofs):
@@ -223,6 +224,8 @@ def _sequential(
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
         proof = _solver(options, share, subsolver)
         proof.parameters.symmetry_level = symmetry
+        if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
+            proof.parameters.interleave_search = True
         result = _solve(pm, proof, recorder)
         if cap is not None:
             cap.proto.linear.domain[-1] = 2**62  # lift the cap: later stages start afresh
@@ -285,9 +288,9 @@ def run_stage(
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
     and settles small problems), a constructive first plan if there is none yet, then
-    two proof phases capped by the best plan: objective lower-bound search (with CP-SAT's
-    symmetry reasoning in search, which identical pallets need) and the LP-based search, each
-    with half the time left. More workers run CP-SAT's own portfolio.
+    two phases capped by the best plan: objective lower-bound search (with CP-SAT's symmetry
+    reasoning in search, which identical pallets need) and CP-SAT's portfolio interleaved in the
+    one thread, each with half the time left. More workers run the portfolio in parallel.
     """
     pm.model.minimize(objective.expr)
     recorder = _Recorder(objective.divisor, started, stage, progress)
