@@ -1,0 +1,65 @@
+"""The case study compiled from ontologies/lus_cell.owl: planned, validated, personalized.
+
+The shared functions (unmount, mount, … of the pallets) may be done by the worker or by the
+cobot. The compiler gives each worker durations from their own history (Eq. 4); minimizing the
+cycle time, the planner gives a shared task to the worker whenever the worker's expected
+duration makes the batch end sooner, so the expert (worker_carla) gets more of it than the
+novice (worker_anna).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import compiler
+import soho
+from planner.domain.plan import Guarantee, Plan, PlanStatus, TokenKind
+from planner.solve import SolveOptions, solve
+from planner.validate import validate_plan
+from tests.conftest import ONTOLOGIES
+
+pytestmark = pytest.mark.needs_java
+WORKERS = ("worker_anna", "worker_bruno", "worker_carla")
+
+
+@pytest.fixture(scope="module")
+def cell(tmp_path_factory: pytest.TempPathFactory) -> compiler.Compiler:
+    cache: Path = tmp_path_factory.mktemp("planner-lus-cache")
+    kb = soho.load(ONTOLOGIES / "lus_cell.owl", cache_dir=cache)
+    kb.reason()
+    knowledge = kb.knowledge()
+    kb.close()
+    return compiler.Compiler(knowledge)
+
+
+def _plan(cell: compiler.Compiler, batch: list[str], worker: str) -> tuple[Plan, bool]:
+    result = cell.compile(batch, worker)
+    plan = solve(result.domain, result.problem, options=SolveOptions(time_limit=30))
+    valid = validate_plan(result.domain, result.problem, plan).valid
+    return plan, valid
+
+
+def _worker_tasks(plan: Plan) -> int:
+    return sum(1 for t in plan.timeline("Worker").tokens if t.kind is TokenKind.REQUIRED)
+
+
+@pytest.mark.parametrize("worker", WORKERS)
+def test_one_and_two_pallet_batches_are_optimal_valid_and_controllable(
+    cell: compiler.Compiler, worker: str
+) -> None:
+    for batch in (["1121"], ["0218", "1121"]):
+        plan, valid = _plan(cell, batch, worker)
+        assert plan.status is PlanStatus.OPTIMAL, (batch, plan.status)
+        assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+        assert valid
+
+
+def test_the_expert_gets_more_of_the_shared_work_than_the_novice(cell: compiler.Compiler) -> None:
+    novice, _ = _plan(cell, ["1121"], "worker_anna")
+    expert, _ = _plan(cell, ["1121"], "worker_carla")
+    assert _worker_tasks(expert) > _worker_tasks(novice)
+    # and the expert's batch is shorter: same cobot, faster worker
+    assert expert.metrics.makespan is not None and novice.metrics.makespan is not None
+    assert expert.metrics.makespan < novice.metrics.makespan
