@@ -250,7 +250,7 @@ class SessionManager:
             loaded.domain,
             loaded.problem,
             human=port,
-            robot=StandInRobot(clock, seed=hash(session_id) & 0xFFFF),
+            robot=StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF),
             clock=clock,
             replanner=replanner,
             options=ExecutiveOptions(
@@ -308,6 +308,8 @@ class SessionManager:
     def _recorder(self, session_id: str) -> Callable[[ExecutionEvent], None]:
         """Return the subscriber that keeps the task table and the event records."""
 
+        version = [1]  # the plan version the session record holds
+
         def record(event: ExecutionEvent) -> None:
             data = event_to_dict(event)
             task_id = None
@@ -326,8 +328,9 @@ class SessionManager:
                     plan_version=event.plan_version,
                     reason=event.reason,
                 )
-            elif event.plan_version:
+            elif event.plan_version != version[0]:
                 self._store.update(session_id, plan_version=event.plan_version)
+                version[0] = event.plan_version
             self._append(session_id, event.kind, event.plan_version, task_id, data)
 
         return record

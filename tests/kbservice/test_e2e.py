@@ -57,11 +57,16 @@ def run_session(
     confirmation); return the final session, the tasks confirmed and the repeat answers."""
     confirmed: list[str] = []
     repeats: list[dict[str, Any]] = []
+    upcoming: list[dict[str, Any]] = []
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         session = cell.client.get(f"/api/sessions/{session_id}", headers=headers).json()
         if session["status"] not in ACTIVE:
+            assert upcoming, "GET /api/sessions/{id} never showed the next tasks"
+            assert all(u["function"] for u in upcoming if u["human"])
+            assert any(u["human"] for u in upcoming)
             return session, confirmed, repeats
+        upcoming.extend(session["upcoming"])
         for task in session["current"]:
             if not task["human"] or task["id"] in confirmed:
                 continue
