@@ -272,18 +272,15 @@ class CellKnowledgeBase:
         settings = self._settings
         suffix = Path(filename).suffix or ".owl"
         safe = "".join(c if c.isalnum() or c in "._-" else "_" for c in Path(filename).name)
+        # Refuse before validating: validation holds the owlready2 lock for seconds, and a
+        # running session's learning would wait for it.
+        _refuse_if_busy(busy)
         with tempfile.TemporaryDirectory(dir=settings.data_dir, prefix="upload-") as scratch:
             candidate_path = Path(scratch) / (safe or f"upload{suffix}")
             candidate_path.write_bytes(data)
             with self._owl:
                 report, knowledge = self._check_candidate(candidate_path)
-                reason = busy()
-                if reason:
-                    raise ConflictError(
-                        f"the ontology cannot be replaced now: {reason}",
-                        code="cell-busy",
-                        hint="stop the running session first (POST /api/sessions/{id}/stop)",
-                    )
+                _refuse_if_busy(busy)  # a session may have started during the validation
                 digest = hashlib.sha256(data).hexdigest()
                 settings.uploads_dir.mkdir(parents=True, exist_ok=True)
                 kept = settings.uploads_dir / f"{digest[:12]}-{candidate_path.name}"
@@ -353,6 +350,16 @@ class CellKnowledgeBase:
                 report=report_json(report, stage="validate", shown_as={str(path): path.name}),
             )
         return report, knowledge
+
+
+def _refuse_if_busy(busy: Callable[[], str | None]) -> None:
+    reason = busy()
+    if reason:
+        raise ConflictError(
+            f"the ontology cannot be replaced now: {reason}",
+            code="cell-busy",
+            hint="stop the running session first (POST /api/sessions/{id}/stop)",
+        )
 
 
 def purge_source_graphs(store: Path) -> int:
