@@ -56,7 +56,7 @@ _LOG = logging.getLogger(__name__)
 
 #: Events that end a session's stream.
 FINAL_EVENTS = frozenset(
-    {"shift_finished", "shift_stopped", "session_failed", "session_interrupted"}
+    {"shift_finished", "shift_stopped", "session_failed", "session_stopped", "session_interrupted"}
 )
 
 
@@ -267,8 +267,9 @@ class SessionManager:
             entry = self._running[session_id]
             entry.executive = executive
             stop = entry.stop_requested
-        if stop is not None:
+        if stop is not None:  # stopped while it was being planned: nothing ran
             self._end(session_id, SessionStatus.STOPPED, stop)
+            self._append(session_id, "session_stopped", 1, None, {"reason": stop})
             return
         self._store.update(session_id, status=SessionStatus.RUNNING, plan_version=1)
         self._append(session_id, "session_running", 1, None, {"plan": loaded.stored.id})

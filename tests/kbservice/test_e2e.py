@@ -250,7 +250,17 @@ def test_finished_sessions_stay_readable_after_a_restart(
             "/api/sessions", headers=carla, json={"worker": "Carla", "goals": [{"goal": "0218"}]}
         )
         assert following.status_code == 202, following.text
-        first.client.post(f"/api/sessions/{following.json()['id']}/stop", headers=carla)
+        following_id = following.json()["id"]
+        first.client.post(f"/api/sessions/{following_id}/stop", headers=carla)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            stopped = first.client.get(f"/api/sessions/{following_id}", headers=carla).json()
+            if stopped["status"] not in ACTIVE:
+                break
+            time.sleep(0.05)
+        assert stopped["status"] == "stopped" and "carla" in stopped["reason"]
+        events = first.client.get(f"/api/sessions/{following_id}/history", headers=carla).json()
+        assert events[-1]["kind"] in ("session_stopped", "shift_stopped")
         passwords = first.passwords
     with start_cell(settings) as second:
         carla = second.login("carla", passwords["carla"])
