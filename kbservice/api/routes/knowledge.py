@@ -2,6 +2,9 @@
 
 Every answer carries full IRIs and readable names; ids in paths are IRI local names (the IRI,
 name or label work too). docs/api.md maps the original service's 15 query kinds onto these.
+
+The routes are coroutines: they read the frozen snapshot and never block, so they run on the
+event loop without a hop to the thread pool.
 """
 
 from __future__ import annotations
@@ -43,7 +46,7 @@ _ERRORS = errors(401, 404)
     responses=errors(401),
     summary="The production goals (`get_goals`)",
 )
-def list_goals(user: CurrentUser, service: ServiceDep) -> list[GoalSummary]:
+async def list_goals(user: CurrentUser, service: ServiceDep) -> list[GoalSummary]:
     """Return every goal with its methods."""
     catalog = service.knowledge.catalog()
     return [goal_summary(catalog, g) for g in catalog.knowledge.goals]
@@ -56,7 +59,7 @@ def list_goals(user: CurrentUser, service: ServiceDep) -> list[GoalSummary]:
     responses=_ERRORS,
     summary="A goal with its methods and task trees (`get_goal_methods`, `get_goal_tasks`)",
 )
-def get_goal(goal_id: str, user: CurrentUser, service: ServiceDep) -> GoalDetail:
+async def get_goal(goal_id: str, user: CurrentUser, service: ServiceDep) -> GoalDetail:
     """Return the goal, each method with its task tree down to the functions."""
     catalog = service.knowledge.catalog()
     return goal_detail(catalog, catalog.goal(goal_id))
@@ -69,7 +72,7 @@ def get_goal(goal_id: str, user: CurrentUser, service: ServiceDep) -> GoalDetail
     responses=_ERRORS,
     summary="The functions a goal needs (`get_goal_functions`)",
 )
-def list_goal_functions(
+async def list_goal_functions(
     goal_id: str,
     user: CurrentUser,
     service: ServiceDep,
@@ -89,7 +92,7 @@ def list_goal_functions(
     responses=_ERRORS,
     summary="How a task of a goal is carried out (`get_task_implementation`)",
 )
-def get_task_implementation(
+async def get_task_implementation(
     goal_id: str,
     task_id: str,
     user: CurrentUser,
@@ -123,7 +126,7 @@ def get_task_implementation(
     responses=errors(401),
     summary="Workers and robots (`get_workers`, `get_cobots`)",
 )
-def list_agents(
+async def list_agents(
     user: CurrentUser,
     service: ServiceDep,
     kind: Annotated[soho.AgentKind | None, Query(description="only humans or robots")] = None,
@@ -142,7 +145,7 @@ def list_agents(
     responses=_ERRORS,
     summary="An agent's capabilities (`get_worker_skills`, `get_cobot_capabilities`)",
 )
-def get_agent(agent_id: str, user: CurrentUser, service: ServiceDep) -> AgentPublic:
+async def get_agent(agent_id: str, user: CurrentUser, service: ServiceDep) -> AgentPublic:
     """Return one agent."""
     catalog = service.knowledge.catalog()
     return agent_public(catalog, catalog.agent(agent_id))
@@ -156,7 +159,7 @@ def get_agent(agent_id: str, user: CurrentUser, service: ServiceDep) -> AgentPub
     summary="What an agent can perform, optionally for one goal "
     "(`get_worker_functions[_by_goal]`, `get_cobot_functions[_by_goal]`)",
 )
-def list_agent_functions(
+async def list_agent_functions(
     agent_id: str,
     user: CurrentUser,
     service: ServiceDep,
@@ -179,7 +182,7 @@ def list_agent_functions(
     responses=_ERRORS,
     summary="A function: duration, performers, target and locations (`get_function_effects`)",
 )
-def get_function(function_id: str, user: CurrentUser, service: ServiceDep) -> FunctionPublic:
+async def get_function(function_id: str, user: CurrentUser, service: ServiceDep) -> FunctionPublic:
     """Return one function with its instructions."""
     catalog = service.knowledge.catalog()
     return function_public(catalog, catalog.function(function_id))
@@ -192,6 +195,6 @@ def get_function(function_id: str, user: CurrentUser, service: ServiceDep) -> Fu
     responses=errors(401),
     summary="The production locations with their poses (for the station's top view)",
 )
-def list_locations(user: CurrentUser, service: ServiceDep) -> list[LocationPublic]:
+async def list_locations(user: CurrentUser, service: ServiceDep) -> list[LocationPublic]:
     """Return every location."""
     return [location_public(loc) for loc in service.knowledge.knowledge().locations]
