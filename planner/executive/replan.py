@@ -94,7 +94,9 @@ class ReplanRequest:
     """A planning problem for the rest of the shift and how its tokens relate to the old plan.
 
     `running` and `reposted` map new problem token ids to old plan token ids; `derived` lists the
-    values added to the domain; `retry_of` maps a failed task to the new token posted for it.
+    values added to the domain; `retry_of` maps a failed task to the new token posted for it;
+    `bounded_by` lists the finished tasks whose times bound the windows of the remaining work
+    (what a repair may redo when the rest cannot be planned).
     """
 
     domain: Domain
@@ -106,6 +108,7 @@ class ReplanRequest:
     retry_of: Mapping[str, str]
     notes: tuple[str, ...]
     next_serial: int
+    bounded_by: tuple[str, ...] = ()
 
 
 @dataclass
@@ -511,17 +514,30 @@ class _Builder:
     def bounds(self, token: str, what: str, window: Sequence[float]) -> Bounds:
         lower = max(self.origin, math.ceil(window[0] - _EPS))
         upper = None if math.isinf(window[1]) else math.floor(window[1] + _EPS)
+        culprits = tuple(sorted(self.windows[token].culprits))
+        if window[1] + _EPS < max(window[0], self.origin) and culprits:
+            # Finished tasks made this window empty (a support that ended before the work
+            # it supports): say which, so that the repair can do them again.
+            raise ReplanError(
+                f"{token} can no longer be placed: its {what} must lie in "
+                f"[{window[0]:g}, {window[1]:g}] (plan units), bounded by finished "
+                f"{', '.join(culprits)}, but the repair starts at {self.origin}",
+                redo=culprits,
+            )
         if upper is not None and upper < lower:
-            if lower - window[1] <= 1:
+            if what == "start":
+                # It should have started already (before something that has): it starts now.
+                self.notes.append(
+                    f"{token} should have started by {window[1]:g}; it starts as soon as it can"
+                )
+                upper = None
+            elif lower - window[1] <= 1:
                 upper = lower  # rounding to whole time units
             else:
-                culprits = tuple(sorted(self.windows[token].culprits))
-                because = f" (bounded by finished {', '.join(culprits)})" if culprits else ""
                 raise ReplanError(
                     f"{token} can no longer be placed: its {what} must lie in "
-                    f"[{window[0]:g}, {window[1]:g}] (plan units){because}, but the repair "
-                    f"starts at {self.origin}; its deadline has passed",
-                    redo=culprits,
+                    f"[{window[0]:g}, {window[1]:g}] (plan units), but the repair starts at "
+                    f"{self.origin}; its deadline has passed"
                 )
         return Bounds(lower, upper)
 
@@ -597,4 +613,5 @@ def build_replan(
         retry_of=retry_of,
         notes=tuple(builder.notes),
         next_serial=builder.serial,
+        bounded_by=tuple(sorted({c for w in builder.windows.values() for c in w.culprits})),
     )

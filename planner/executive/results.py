@@ -22,7 +22,8 @@ class ExecutiveOptions:
     gets the work if the domain allows one (a worker's mistake is simply redone).
     Limits end the shift with a stated cause instead of looping: `max_overruns_per_task`,
     `max_consecutive_no_shows` (per worker), `max_consecutive_failures` (per agent value),
-    `max_replans`. `replan_time_limit_s` is the planner's time limit for one repair.
+    `max_replans`. `replan_time_limit_s` is the planner's time limit for one repair; when it
+    finds no plan in that time it is asked once more with `replan_retry_time_limit_s`.
     `accept_uncontrollable`: a plan that is not dynamically controllable (the planner's
     NOT_CONTROLLABLE) is dispatched as a simple temporal network, contingent durations read as
     requirements (PLATINUm's behaviour): it runs, and a report outside its windows is repaired;
@@ -39,6 +40,7 @@ class ExecutiveOptions:
     max_consecutive_failures: int = 2
     max_replans: int = 50
     replan_time_limit_s: float = 5.0
+    replan_retry_time_limit_s: float = 20.0
     accept_uncontrollable: bool = True
 
     def __post_init__(self) -> None:

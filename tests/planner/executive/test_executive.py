@@ -10,13 +10,13 @@ from __future__ import annotations
 import threading
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import pytest
 
 from planner.domain.model import Domain, Problem
-from planner.domain.plan import Plan
+from planner.domain.plan import Plan, PlanStatus
 from planner.executive import (
     ExecutionEvent,
     ExecutionLog,
@@ -412,6 +412,28 @@ def test_when_the_rest_cannot_be_planned_around_the_robot_its_running_task_is_wi
         e for e in shift.events if isinstance(e, TaskDispatched) and e.value == "inspect"
     )
     assert holds[1].time_s <= inspect.time_s  # the new hold contains the inspection
+
+
+def test_a_planner_that_runs_out_of_time_on_a_repair_is_asked_again_for_longer() -> None:
+    domain, problem = station(1)
+    limits: list[float] = []
+
+    def slow_then_fine(d: Domain, p: Problem, *, time_limit: float) -> Plan:
+        limits.append(time_limit)
+        if len(limits) == 2:  # the first repair: nothing found in time
+            return replace(solver(d, p, time_limit=time_limit), status=PlanStatus.TIMEOUT)
+        return solver(d, p, time_limit=time_limit)
+
+    shift = run_shift(
+        domain,
+        problem,
+        human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0)),
+        planner=slow_then_fine,
+        options=ExecutiveOptions(replan_time_limit_s=2.0, replan_retry_time_limit_s=7.0),
+    )
+    assert shift.result.completed
+    assert limits[1:3] == [2.0, 7.0]
+    assert any("searched again for 7 s" in n for n in shift.result.replans[0].notes)
 
 
 def test_refusing_plans_without_the_guarantee_is_an_option() -> None:

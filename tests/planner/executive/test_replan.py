@@ -9,7 +9,14 @@ import pytest
 
 from planner.domain.model import Bounds, ProblemTokenKind, RelationKind
 from planner.domain.plan import Plan, PlanStatus
-from planner.executive import FailedTask, PlanIndex, ReplanError, Status, build_replan
+from planner.executive import (
+    ExecutedPrefix,
+    FailedTask,
+    PlanIndex,
+    ReplanError,
+    Status,
+    build_replan,
+)
 from planner.executive.replan import _Builder
 from tests.planner.executive.cells import COBOT, P1, WORKER, station, supportive
 from tests.planner.executive.support import descendants, find, prefix_at, solver
@@ -185,3 +192,37 @@ def test_a_finished_support_that_no_longer_contains_its_work_is_named_for_redoin
     )
     assert {t.id: t.kind for t in again.problem.tokens}["g0"] is ProblemTokenKind.GOAL
     assert solver(again.domain, again.problem).status.has_plan
+
+
+def test_a_support_redone_while_its_work_runs_starts_as_soon_as_it_can() -> None:
+    domain, problem = supportive()
+    plan = solver(domain, problem)
+    hold = find(plan, "g0", COBOT, "hold")
+    inspect = find(plan, "g0", WORKER, "inspect")
+    # the hold is over, the worker is still inspecting: the hold must be done again
+    now = float(hold.scheduled_end) + 0.5
+    times = dict(prefix_at(plan, hold.scheduled_end).times)
+    times.pop(inspect.end_point, None)
+    prefix = ExecutedPrefix(now=now, times=times, failed=(FailedTask(hold.id, exclude=False),))
+    request = build_replan(PlanIndex(plan, domain), problem, prefix)
+    again = next(t for t in request.problem.tokens if request.reposted.get(t.id) == hold.id)
+    assert again.kind is ProblemTokenKind.GOAL and again.start.upper is None
+    assert any("should have started" in note for note in request.notes)
+    relations = {(r.kind, r.source, r.target) for r in request.problem.relations}
+    running = next(t for t in request.problem.facts if request.running.get(t.id) == inspect.id)
+    assert (RelationKind.END_END, running.id, again.id) in relations  # it holds till the end
+    assert solver(request.domain, request.problem).status.has_plan
+
+
+def test_finished_tasks_that_bound_the_remaining_work_are_listed() -> None:
+    domain, problem = supportive()
+    plan = solver(domain, problem)
+    hold = find(plan, "g0", COBOT, "hold")
+    inspect = find(plan, "g0", WORKER, "inspect")
+    # the hold ended at its scheduled end; the inspection is still running inside it
+    times = dict(prefix_at(plan, hold.scheduled_end).times)
+    times.pop(inspect.end_point, None)
+    request = build_replan(
+        PlanIndex(plan, domain), problem, ExecutedPrefix(now=hold.scheduled_end, times=times)
+    )
+    assert request.bounded_by == (hold.id,)
