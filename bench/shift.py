@@ -28,6 +28,7 @@ import json
 import platform
 import statistics
 import sys
+from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from a checkout, uninstalled
@@ -140,6 +141,14 @@ def main() -> int:
             "n/a (no repairs either way)" if repairs[1] == 0 else f"{repairs[0] / repairs[1]:.2f}"
         )
         print(f"| {name} | {cycle[0] / cycle[1]:.3f} | {fewer} |")
+    print()
+    print("| worker | profile | repairs by trigger (all seeds) |")
+    print("|---|---|---|")
+    for name, by_profile in rows:
+        for generic in (False, True):
+            kinds = Counter(k for s in by_profile[generic] for k in s.replan_kinds)
+            text = ", ".join(f"{k} {n}" for k, n in sorted(kinds.items())) or "none"
+            print(f"| {name} | {'generic' if generic else 'personalized'} | {text} |")
     wall = sum(r.wall_s for r in reports)
     simulated = sum(r.cycle_time_s for r in reports)
     slowest = min(r.speedup for r in reports)

@@ -21,6 +21,7 @@ import math
 import random
 import statistics
 import time
+from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from datetime import UTC, datetime
@@ -86,6 +87,7 @@ class ShiftReport:
     planned_makespan_s: float | None
     usage: tuple[AgentUsage, ...]
     replans: int
+    replan_kinds: tuple[str, ...]
     replan_latency_s: tuple[float, ...]
     profile_error: float
     profile_error_after: float | None
@@ -125,6 +127,7 @@ class ShiftReport:
             "idle_s": {u.component: round(u.idle_s, 3) for u in self.usage},
             "busy_s": {u.component: round(u.busy_s, 3) for u in self.usage},
             "replans": self.replans,
+            "replan_kinds": list(self.replan_kinds),
             "replan_latency_s": [round(x, 4) for x in self.replan_latency_s],
             "profile_error": round(self.profile_error, 4),
             "profile_error_after": None
@@ -473,6 +476,7 @@ def simulate_shift(
         planned_makespan_s=planned_s,
         usage=tuple(usage.values()),
         replans=sum(len(r.result.replans) for r in runs),
+        replan_kinds=tuple(x.failure.value for r in runs for x in r.result.replans),
         replan_latency_s=tuple(x.latency_s for r in runs for x in r.result.replans),
         profile_error=profile_error(compiled, truths),
         profile_error_after=after,
@@ -615,7 +619,10 @@ def _text(report: ShiftReport) -> str:
         if report.replan_latency_s
         else ""
     )
-    lines.append(f"  replans           {report.replans:9d}{latency}")
+    kinds = ", ".join(f"{n} {k}" for k, n in sorted(Counter(report.replan_kinds).items()))
+    lines.append(
+        f"  replans           {report.replans:9d}" + (f" ({kinds})" if kinds else "") + latency
+    )
     error = f"  profile error     {100 * report.profile_error:8.1f} %"
     if report.profile_error_after is not None:
         error += (

@@ -27,6 +27,7 @@ class FailureKind(StrEnum):
     ROBOT_FAILURE = "robot_failure"  # the robot reported a result other than success
     HUMAN_FAILURE = "human_failure"  # the worker reported a mistake: the task is redone
     CANNOT_DO = "cannot_do"  # the worker cannot do it: someone else must
+    UNABSORBED = "unabsorbed"  # ended in time, but at a time the plan's network cannot take
 
 
 class StopCause(StrEnum):

@@ -470,8 +470,9 @@ class Executive:
             else:
                 self._execute(token.end_point, time_u)
         except DispatchError:
-            # The end no longer fits the network (a bound passed meanwhile): repair from here.
-            repair = self._begin_repair(FailureKind.OVERRUN, task)
+            # The end no longer fits the network (a plan without a controllability guarantee,
+            # or a bound that passed meanwhile): repair from here.
+            repair = self._begin_repair(FailureKind.UNABSORBED, task)
             repair.ended[token.end_point] = max(time_u, self._last_u)
         self._close(task)
 

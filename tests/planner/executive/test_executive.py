@@ -390,7 +390,7 @@ def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
     )
     assert shift.result.completed
     (repair,) = shift.result.replans
-    assert repair.failure is FailureKind.OVERRUN and repair.time_s == 14.0
+    assert repair.failure is FailureKind.UNABSORBED and repair.time_s == 14.0
     inspect = next(e for e in shift.of(TaskCompleted) if e.value == "inspect")
     assert inspect.duration_s == 13.0
 
@@ -613,4 +613,10 @@ def test_a_hundred_seeded_shifts_all_complete_or_stop_with_a_stated_reason() -> 
     completed = sum(r.completed for r in outcomes)
     assert completed >= 90
     failures = Counter(r.failure for o in outcomes for r in o.replans)
-    assert set(failures) == set(FailureKind) - {FailureKind.CANNOT_DO}  # every fault happened
+    injected = {
+        FailureKind.OVERRUN,
+        FailureKind.NO_SHOW,
+        FailureKind.ROBOT_FAILURE,
+        FailureKind.HUMAN_FAILURE,
+    }
+    assert injected <= set(failures)  # every injected fault happened and was repaired
