@@ -349,6 +349,7 @@ def run_prepared_shift(
         options=ExecutiveOptions(
             no_show_timeout_s=faults.no_show_timeout_s, replan_time_limit_s=replan_time_limit_s
         ),
+        function_of=_traced(compiled),
     )
     learner = None
     if learn:

@@ -88,7 +88,7 @@ from planner.executive.simulation import (
     TaskTruth,
     WorkerBehaviour,
 )
-from planner.executive.tasks import INSTRUCTION_NOTE, DerivedValue, PlanIndex
+from planner.executive.tasks import INSTRUCTION_NOTE, DerivedValue, FunctionOf, PlanIndex
 
 __all__ = [
     "EVENT_TYPES",
@@ -110,6 +110,7 @@ __all__ = [
     "FailedTask",
     "FailureKind",
     "FeedbackIgnored",
+    "FunctionOf",
     "HumanAct",
     "HumanFeedback",
     "HumanPort",

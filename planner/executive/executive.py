@@ -58,7 +58,7 @@ from planner.executive.results import (
     ReplanRecord,
 )
 from planner.executive.running import OpenTask, PendingRepair, RunningPlan, ShiftTime
-from planner.executive.tasks import DerivedValue
+from planner.executive.tasks import DerivedValue, FunctionOf
 from planner.temporal import DispatchError, TemporalError
 
 _EPS = 1e-6
@@ -76,7 +76,9 @@ class Executive:
     """Run one shift: a plan, its domain and problem, the ports, a clock and a replanner.
 
     `run()` blocks until every goal is done or the shift stops; `request_stop` may be called from
-    any thread. Subscribe to `bus` for the event stream.
+    any thread. Subscribe to `bus` for the event stream. `function_of` maps an agent value
+    (component, value) to its function IRI where the domain's instruction notes do not (the
+    compiler's trace does it for robot values too), so every request names its function.
     """
 
     def __init__(
@@ -91,6 +93,7 @@ class Executive:
         replanner: Replanner,
         options: ExecutiveOptions | None = None,
         bus: EventBus | None = None,
+        function_of: FunctionOf | None = None,
     ) -> None:
         if not plan.status.has_plan:
             raise PlanNotExecutableError(
@@ -100,6 +103,7 @@ class Executive:
         self.bus = bus or EventBus()
         self._human, self._robot, self._clock = human, robot, clock
         self._replanner = replanner
+        self._function_of = function_of
         self._derived: dict[tuple[str, str], DerivedValue] = {}
         self._run = RunningPlan(
             plan,
@@ -108,6 +112,7 @@ class Executive:
             version=1,
             derived=self._derived,
             accept_uncontrollable=self.options.accept_uncontrollable,
+            function_of=function_of,
         )
         self._inbox = Inbox(clock)
         self._human_sink = HumanSink(self._inbox)
@@ -639,6 +644,7 @@ class Executive:
                 version=run.version + 1,
                 derived=self._derived,
                 accept_uncontrollable=self.options.accept_uncontrollable,
+                function_of=self._function_of,
             )
         except (PlanNotExecutableError, TemporalError) as error:
             self._halt(StopCause.REPLAN_FAILED, str(error), "executive")

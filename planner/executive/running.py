@@ -14,7 +14,7 @@ from planner.executive.networks import dispatcher_for
 from planner.executive.ports import HumanTaskRequest, RobotTaskRequest
 from planner.executive.replan import FailedTask
 from planner.executive.results import TaskView
-from planner.executive.tasks import DerivedValue, PlanIndex
+from planner.executive.tasks import DerivedValue, FunctionOf, PlanIndex
 
 _EPS = 1e-6
 
@@ -81,9 +81,10 @@ class RunningPlan:
         version: int,
         derived: Mapping[tuple[str, str], DerivedValue],
         accept_uncontrollable: bool,
+        function_of: FunctionOf | None = None,
     ) -> None:
         self.plan, self.domain, self.problem, self.version = plan, domain, problem, version
-        self.index = PlanIndex(plan, domain, derived=derived)
+        self.index = PlanIndex(plan, domain, derived=derived, function_of=function_of)
         self.dispatcher, self.guarantee = dispatcher_for(
             plan, accept_uncontrollable=accept_uncontrollable
         )

@@ -3,7 +3,7 @@ which instructions, and how tokens decompose into one another."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from planner.domain.model import AgentKind, AgentTimeline, Domain, TimelineRole, Value
@@ -11,6 +11,9 @@ from planner.domain.plan import Plan, PlanToken, TokenKind
 
 #: Prefix of the domain notes that give a worker value's instruction key (its function IRI).
 INSTRUCTION_NOTE = "instruction:"
+
+#: Maps an agent value (component, value) to the function IRI it performs, or None.
+FunctionOf = Callable[[str, str], "str | None"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -36,10 +39,12 @@ class PlanIndex:
         domain: Domain,
         *,
         derived: Mapping[tuple[str, str], DerivedValue] | None = None,
+        function_of: FunctionOf | None = None,
     ) -> None:
         self.plan = plan
         self.domain = domain
         self._derived = dict(derived or {})
+        self._function_of = function_of
         self.agents: dict[str, AgentTimeline] = {a.component: a for a in domain.annotations.agents}
         self.tokens: dict[str, PlanToken] = {t.id: t for t in plan.tokens()}
         points = set(plan.network.timepoints) if plan.network is not None else set()
@@ -88,8 +93,13 @@ class PlanIndex:
         return value if derived is None else derived.original
 
     def instruction_key(self, component: str, value: str) -> str | None:
-        """Return the function IRI of a worker value (from the domain's instruction notes)."""
-        return self._instructions.get(self.original_value(component, value))
+        """Return the function IRI of an agent value: the domain's instruction notes (worker
+        values), else `function_of` (the compiler's trace, for robot values too)."""
+        original = self.original_value(component, value)
+        key = self._instructions.get(original)
+        if key is None and self._function_of is not None:
+            key = self._function_of(component, original)
+        return key
 
     def value(self, token: PlanToken) -> Value:
         """Return the domain value of a token."""

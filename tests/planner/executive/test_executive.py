@@ -228,6 +228,30 @@ def test_the_snapshot_shows_running_and_upcoming_tasks() -> None:
     assert shift.result.completed
 
 
+def test_function_of_names_the_function_of_values_without_instruction_notes() -> None:
+    domain, problem = station(1)
+    plan = solver(domain, problem)
+    clock = SimulatedClock()
+    robot = SimulatedRobot(clock, override=exact_robot)
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=SimulatedWorker(clock, EXACT),
+        robot=robot,
+        clock=clock,
+        replanner=solver,
+        function_of=lambda component, value: f"{FUNCTION}{value}" if component == COBOT else None,
+    )
+    events: list[ExecutionEvent] = []
+    executive.bus.subscribe(events.append)
+    assert executive.run().completed
+    functions = {e.value: e.function for e in events if isinstance(e, TaskDispatched)}
+    assert functions["work-r"] == f"{FUNCTION}work-r"  # the robot's, from function_of
+    assert functions["place"] == f"{FUNCTION}place"  # the worker's, from the domain's notes
+    assert robot.executions[0].function == f"{FUNCTION}work-r"
+
+
 def test_a_task_late_within_its_bound_slides_the_plan_without_replanning() -> None:
     domain, problem = station(2)
     nominal = dispatch_times(run_shift(domain, problem))
