@@ -18,6 +18,7 @@ def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return tmp_path_factory.mktemp("simulate-cache")
 
 
+@pytest.mark.slow
 def test_a_shift_prints_cycle_time_idle_replans_and_profile_error(
     tmp_path: Path, cache: Path
 ) -> None:
