@@ -9,8 +9,10 @@ samples within its bounds; no mistakes, no-shows or robot failures, so every rep
 durations leaving the plan's bounds. Learning is off: every seed starts from the same profile.
 
 The pallets are planned `--batch` at a time (2 by default), one batch after the other, as
-consecutive sessions of a cell: `planner.solve` finds no plan for more than about four pallets
-of the case study at once (see docs/benchmarks/shift.md). A shift's figures add up its batches.
+consecutive sessions of a cell: `planner.solve` plans one or two case-study pallets optimally in
+a few seconds, but larger batches only weakly (see docs/benchmarks/shift.md and plan.md), so ten
+optimal two-pallet plans give shorter shifts than one plan of twenty. A shift's figures add up
+its batches.
 
 Prints, per worker and profile, the median and IQR of cycle time, human idle, robot idle and
 repairs over the seeds; the personalized/generic ratios against the targets (cycle time ≥ 10 %
