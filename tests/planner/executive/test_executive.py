@@ -10,13 +10,13 @@ from __future__ import annotations
 import threading
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import pytest
 
 from planner.domain.model import Domain, Problem
-from planner.domain.plan import Plan
+from planner.domain.plan import Plan, PlanStatus
 from planner.executive import (
     ExecutionEvent,
     ExecutionLog,
@@ -228,6 +228,30 @@ def test_the_snapshot_shows_running_and_upcoming_tasks() -> None:
     assert shift.result.completed
 
 
+def test_function_of_names_the_function_of_values_without_instruction_notes() -> None:
+    domain, problem = station(1)
+    plan = solver(domain, problem)
+    clock = SimulatedClock()
+    robot = SimulatedRobot(clock, override=exact_robot)
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=SimulatedWorker(clock, EXACT),
+        robot=robot,
+        clock=clock,
+        replanner=solver,
+        function_of=lambda component, value: f"{FUNCTION}{value}" if component == COBOT else None,
+    )
+    events: list[ExecutionEvent] = []
+    executive.bus.subscribe(events.append)
+    assert executive.run().completed
+    functions = {e.value: e.function for e in events if isinstance(e, TaskDispatched)}
+    assert functions["work-r"] == f"{FUNCTION}work-r"  # the robot's, from function_of
+    assert functions["place"] == f"{FUNCTION}place"  # the worker's, from the domain's notes
+    assert robot.executions[0].function == f"{FUNCTION}work-r"
+
+
 def test_a_task_late_within_its_bound_slides_the_plan_without_replanning() -> None:
     domain, problem = station(2)
     nominal = dispatch_times(run_shift(domain, problem))
@@ -390,7 +414,7 @@ def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
     )
     assert shift.result.completed
     (repair,) = shift.result.replans
-    assert repair.failure is FailureKind.OVERRUN and repair.time_s == 14.0
+    assert repair.failure is FailureKind.UNABSORBED and repair.time_s == 14.0
     inspect = next(e for e in shift.of(TaskCompleted) if e.value == "inspect")
     assert inspect.duration_s == 13.0
 
@@ -412,6 +436,28 @@ def test_when_the_rest_cannot_be_planned_around_the_robot_its_running_task_is_wi
         e for e in shift.events if isinstance(e, TaskDispatched) and e.value == "inspect"
     )
     assert holds[1].time_s <= inspect.time_s  # the new hold contains the inspection
+
+
+def test_a_planner_that_runs_out_of_time_on_a_repair_is_asked_again_for_longer() -> None:
+    domain, problem = station(1)
+    limits: list[float] = []
+
+    def slow_then_fine(d: Domain, p: Problem, *, time_limit: float) -> Plan:
+        limits.append(time_limit)
+        if len(limits) == 2:  # the first repair: nothing found in time
+            return replace(solver(d, p, time_limit=time_limit), status=PlanStatus.TIMEOUT)
+        return solver(d, p, time_limit=time_limit)
+
+    shift = run_shift(
+        domain,
+        problem,
+        human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0)),
+        planner=slow_then_fine,
+        options=ExecutiveOptions(replan_time_limit_s=2.0, replan_retry_time_limit_s=7.0),
+    )
+    assert shift.result.completed
+    assert limits[1:3] == [2.0, 7.0]
+    assert any("searched again for 7 s" in n for n in shift.result.replans[0].notes)
 
 
 def test_refusing_plans_without_the_guarantee_is_an_option() -> None:
@@ -591,4 +637,10 @@ def test_a_hundred_seeded_shifts_all_complete_or_stop_with_a_stated_reason() -> 
     completed = sum(r.completed for r in outcomes)
     assert completed >= 90
     failures = Counter(r.failure for o in outcomes for r in o.replans)
-    assert set(failures) == set(FailureKind) - {FailureKind.CANNOT_DO}  # every fault happened
+    injected = {
+        FailureKind.OVERRUN,
+        FailureKind.NO_SHOW,
+        FailureKind.ROBOT_FAILURE,
+        FailureKind.HUMAN_FAILURE,
+    }
+    assert injected <= set(failures)  # every injected fault happened and was repaired
