@@ -134,10 +134,7 @@ class KnowledgeBase:
 
         world = owlready2.World(filename=str(store)) if store else owlready2.World()
         try:
-            keep = {normalise_graph(RECORDS_GRAPH)}
-            for ontology in list(world.ontologies.values()):
-                if normalise_graph(ontology.base_iri) not in keep:
-                    ontology.destroy()  # a store is rebuilt from today's files; records survive
+            _drop_all_but_records(world)  # a store is rebuilt from today's files; records survive
             sources = read_sources(paths, world, catalog=catalog, abox_only=abox_only)
             world.get_ontology(RECORDS_GRAPH)
         except BaseException:
@@ -461,6 +458,24 @@ class KnowledgeBase:
     def _require_worker(self, worker: Iri) -> None:
         if worker not in {w.iri for w in self.knowledge().workers}:
             raise QueryError(f"no worker <{worker}> in the knowledge base")
+
+
+def _drop_all_but_records(world: Any) -> None:
+    """Delete every graph of the world except the run-time records.
+
+    Straight in the quadstore: the graph rows are named by file (see `formats.load_into_world`),
+    which owlready2's ontology objects, named with a trailing '#', do not find again.
+    """
+    graph = world.graph
+    keep = normalise_graph(RECORDS_GRAPH)
+    for c, iri in graph.execute("SELECT c, iri FROM ontologies").fetchall():
+        if normalise_graph(str(iri)) != keep:
+            graph.execute("DELETE FROM objs WHERE c=?", (c,))
+            graph.execute("DELETE FROM datas WHERE c=?", (c,))
+            graph.execute("DELETE FROM ontologies WHERE c=?", (c,))
+    for name, ontology in list(world.ontologies.items()):
+        if normalise_graph(name) != keep:
+            del world.ontologies[name]
 
 
 def _override(props: Mapping[str, list[Any]], records: str) -> None:

@@ -105,3 +105,18 @@ def test_store_keeps_records_across_reloads(tmp_path: Path) -> None:
     after = again.knowledge().worker(worker.iri).statistics_for(function)
     assert after is not None and after.count == before.count + 1
     again.close()
+
+
+def test_a_store_reloaded_with_another_ontology_forgets_the_old_one(tmp_path: Path) -> None:
+    store = tmp_path / "kb.sqlite3"
+    mini = Path(__file__).resolve().parents[1] / "data" / "soho" / "mini_cell.ttl"
+    first = soho.load(mini, store=store, cache_dir=tmp_path / "cache")
+    first.reason()
+    assert [g.name for g in first.knowledge().goals] == ["goal"]
+    first.close()
+    for _ in range(2):  # twice: a restart must not add a second copy of the files either
+        again = soho.load(ONTOLOGIES / "lus_cell.owl", store=store, cache_dir=tmp_path / "cache")
+        again.reason()
+        goals = again.knowledge().goals
+        assert len(goals) == 3 and "goal" not in {g.name for g in goals}
+        again.close()
