@@ -473,7 +473,7 @@ def _drop_all_but_records(world: Any) -> None:
             graph.execute("DELETE FROM objs WHERE c=?", (c,))
             graph.execute("DELETE FROM datas WHERE c=?", (c,))
             graph.execute("DELETE FROM ontologies WHERE c=?", (c,))
-    for name, ontology in list(world.ontologies.items()):
+    for name in list(world.ontologies):
         if normalise_graph(name) != keep:
             del world.ontologies[name]
 
