@@ -76,6 +76,7 @@ class CellService:
             guard=self.guard,
             options=SessionOptions(
                 time_scale=settings.time_scale,
+                robot=settings.robot,
                 planner_time_limit_s=settings.planner_time_limit_s,
                 no_show_timeout_s=settings.no_show_timeout_s,
             ),

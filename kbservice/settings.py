@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
@@ -28,6 +28,9 @@ def _split(value: object) -> object:
     if isinstance(value, str):
         return [item.strip() for item in value.split(",") if item.strip()]
     return value
+
+
+RobotKind = Literal["station", "standin"]
 
 
 class Settings(BaseSettings):
@@ -82,6 +85,12 @@ class Settings(BaseSettings):
         default=1.0,
         gt=0,
         description="simulated seconds per wall-clock second for sessions (demos and tests)",
+    )
+    robot: RobotKind = Field(
+        default="station",
+        description="the robot of production sessions: 'station', the simulated UR10e (PyBullet, "
+        "motion planning, speed-and-separation monitoring) in its own process, or 'standin', "
+        "durations sampled within the plan's bounds (fast; for tests)",
     )
     planner_time_limit_s: float = Field(default=10.0, gt=0)
     no_show_timeout_s: float = Field(

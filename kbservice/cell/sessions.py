@@ -65,6 +65,7 @@ class SessionOptions:
     """How sessions run: the clock's speed, the planner's limits, the executive's patience."""
 
     time_scale: float = 1.0
+    robot: str = "standin"  # "station": the simulated UR10e (PyBullet) in its own process
     planner_time_limit_s: float = 10.0
     no_show_timeout_s: float = 120.0
     max_active: int = 1
@@ -245,13 +246,25 @@ class SessionManager:
         def replanner(domain: Any, problem: Any, *, time_limit: float) -> Any:
             return solve(domain, problem, options=SolveOptions(time_limit=time_limit))
 
+        station = None
+        robot: Any
+        if self._options.robot == "station":
+            from kbservice.robotics.wiring import station_port
+
+            station = station_port(self._knowledge.catalog().knowledge, clock)
+            robot = station
+        else:
+            robot = StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF)
+        from kbservice.robotics.wiring import follow_worker, function_of
+
         executive = Executive(
             loaded.plan,
             loaded.domain,
             loaded.problem,
             human=port,
-            robot=StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF),
+            robot=robot,
             clock=clock,
+            function_of=function_of(loaded.trace),
             replanner=replanner,
             options=ExecutiveOptions(
                 no_show_timeout_s=self._options.no_show_timeout_s,
@@ -262,6 +275,8 @@ class SessionManager:
             lambda kb: PerformanceLearner(kb=kb, shift_start=datetime.now(UTC))
         )
         executive.bus.subscribe(self._recorder(session_id))
+        if station is not None:
+            executive.bus.subscribe(follow_worker(station))
         executive.bus.subscribe(self._learning(session_id, learner))
         with self._lock:
             entry = self._running[session_id]
@@ -273,7 +288,11 @@ class SessionManager:
             return
         self._store.update(session_id, status=SessionStatus.RUNNING, plan_version=1)
         self._append(session_id, "session_running", 1, None, {"plan": loaded.stored.id})
-        result = executive.run()
+        try:
+            result = executive.run()
+        finally:
+            if station is not None:
+                station.close()
         status = SessionStatus.FINISHED if result.completed else SessionStatus.STOPPED
         self._end(session_id, status, result.reason, plan_version=result.plan_version)
 

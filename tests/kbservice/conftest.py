@@ -47,6 +47,7 @@ def cell_settings(data_dir: Path, cache: Path, **overrides: object) -> Settings:
         "cache_dir": cache,
         "trusted_hosts": ("127.0.0.1", "localhost", "testserver"),
         "synchronous": "normal",
+        "robot": "standin",  # the PyBullet robot has its own end-to-end test
     }
     values.update(overrides)
     return Settings(**values)  # type: ignore[arg-type]

@@ -44,6 +44,7 @@ def _serve(data_dir: Path, cache: Path, port: int) -> subprocess.Popen[str]:
             **os.environ,
             "PYTHONPATH": str(REPO),
             "SOHO_TIME_SCALE": "50",
+            "SOHO_ROBOT": "standin",  # durability of the records, not the robot's physics
             "SOHO_SYNCHRONOUS": "full",
         },
         cwd=REPO,
