@@ -14,7 +14,7 @@ from enum import StrEnum
 from typing import ClassVar
 
 from planner.domain.model import AgentKind
-from planner.executive.ports import PlannedTrajectory, RobotResult
+from planner.executive.ports import PlannedTrajectory, RobotActivity, RobotResult
 
 _LOG = logging.getLogger(__name__)
 
@@ -136,6 +136,17 @@ class TrajectoryPlanned(TaskEvent):
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
+class RobotStatusChanged(TaskEvent):
+    """The robot reported what it is doing within its task (activity, location, speed)."""
+
+    kind: ClassVar[str] = "robot_status"
+    activity: RobotActivity
+    location: str | None
+    speed_override: float
+    step: str
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
 class TaskCompleted(TaskEvent):
     """A task finished successfully.
 
@@ -234,6 +245,7 @@ EVENT_TYPES: dict[str, type[ExecutionEvent]] = {
         TaskStarted,
         TaskProgress,
         TrajectoryPlanned,
+        RobotStatusChanged,
         TaskCompleted,
         TaskFailed,
         Replanned,

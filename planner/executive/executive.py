@@ -28,6 +28,7 @@ from planner.executive.events import (
     FeedbackIgnored,
     Replanned,
     RobotHalted,
+    RobotStatusChanged,
     ShiftFinished,
     ShiftStarted,
     ShiftStopped,
@@ -405,6 +406,16 @@ class Executive:
             assert report.trajectory is not None
             self._publish(
                 TrajectoryPlanned, **self._task_fields(task), trajectory=report.trajectory
+            )
+        elif kind is ReportKind.STATUS:
+            assert report.activity is not None
+            self._publish(
+                RobotStatusChanged,
+                **self._task_fields(task),
+                activity=report.activity,
+                location=report.location,
+                speed_override=report.speed_override,
+                step=report.step,
             )
         elif kind is ReportKind.COMPLETED:
             self._complete(task, report, accuracy=report.accuracy, code="")

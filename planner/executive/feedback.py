@@ -8,7 +8,7 @@ import threading
 from dataclasses import dataclass
 from enum import StrEnum
 
-from planner.executive.ports import Clock, PlannedTrajectory, RobotResult
+from planner.executive.ports import Clock, PlannedTrajectory, RobotActivity, RobotResult
 
 
 class ReportKind(StrEnum):
@@ -20,6 +20,7 @@ class ReportKind(StrEnum):
     CANNOT_DO = "cannot_do"
     PROGRESS = "progress"
     TRAJECTORY = "trajectory"
+    STATUS = "status"
     OUTCOME = "outcome"
 
 
@@ -37,6 +38,10 @@ class Report:
     result: RobotResult | None = None
     code: str = ""
     measured_s: float | None = None
+    activity: RobotActivity | None = None
+    location: str | None = None
+    speed_override: float = 1.0
+    step: str = ""
 
 
 class Inbox:
@@ -99,6 +104,25 @@ class RobotSink:
     def trajectory(self, task_id: str, trajectory: PlannedTrajectory) -> None:
         """Report the planned motion (for display)."""
         self._inbox.put(ReportKind.TRAJECTORY, task_id, trajectory=trajectory)
+
+    def status(
+        self,
+        task_id: str,
+        activity: RobotActivity,
+        *,
+        location: str | None = None,
+        speed_override: float = 1.0,
+        step: str = "",
+    ) -> None:
+        """Report the robot's activity, location and speed override."""
+        self._inbox.put(
+            ReportKind.STATUS,
+            task_id,
+            activity=RobotActivity(activity),
+            location=location,
+            speed_override=min(1.0, max(0.0, float(speed_override))),
+            step=step,
+        )
 
     def outcome(
         self,

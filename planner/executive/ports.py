@@ -60,6 +60,14 @@ class RobotResult(StrEnum):
     CANCELLED = "cancelled"  # the executive withdrew the task
 
 
+class RobotActivity(StrEnum):
+    """What the robot is doing within a task (for the worker's awareness)."""
+
+    MOVING = "moving"  # travelling between positions
+    WORKING = "working"  # at a position: grasping, fastening, holding, pressing
+    STOPPED = "stopped"  # held at zero speed by speed-and-separation monitoring
+
+
 @dataclass(frozen=True, slots=True)
 class PlannedTrajectory:
     """A robot motion for display: `times_s` (N,) seconds from its start, `positions` (N, dof)
@@ -94,6 +102,18 @@ class RobotFeedback(Protocol):
 
     def trajectory(self, task_id: str, trajectory: PlannedTrajectory) -> None:
         """Report the motion the robot is about to execute (for display)."""
+
+    def status(
+        self,
+        task_id: str,
+        activity: RobotActivity,
+        *,
+        location: str | None = None,
+        speed_override: float = 1.0,
+        step: str = "",
+    ) -> None:
+        """Report what the robot is doing now: its activity, where (a location IRI), the speed
+        override in [0, 1] that speed-and-separation monitoring applies, the skill step."""
 
     def outcome(
         self,

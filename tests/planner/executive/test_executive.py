@@ -31,11 +31,13 @@ from planner.executive import (
     PlanNotExecutableError,
     Replanned,
     Replanner,
+    RobotActivity,
     RobotBehaviour,
     RobotFeedback,
     RobotHalted,
     RobotResponse,
     RobotResult,
+    RobotStatusChanged,
     RobotTaskRequest,
     ShiftStopped,
     SimulatedClock,
@@ -592,6 +594,58 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
     assert result.completed, result.reason
     assert plan.metrics.makespan is not None
     assert result.cycle_time_s >= plan.metrics.makespan * 0.01 * 0.9
+
+
+def test_robot_status_reports_become_events_in_order_with_the_override_clamped() -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = solver(domain, problem)
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    class Robot:
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            feedback.status(task.task_id, RobotActivity.MOVING, speed_override=1.7)
+            feedback.status(task.task_id, RobotActivity.STOPPED, location="P2", speed_override=0)
+            feedback.status(task.task_id, RobotActivity.WORKING, location="P2", step="fasten")
+            threading.Timer(
+                task.expected_s, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)
+            ).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def halt(self) -> None:
+            pass
+
+    executive = Executive(
+        plan, domain, problem, human=Human(), robot=Robot(), clock=WallClock(), replanner=solver
+    )
+    statuses: list[RobotStatusChanged] = []
+    executive.bus.subscribe(
+        lambda e: statuses.append(e) if isinstance(e, RobotStatusChanged) else None
+    )
+    result = executive.run()
+    assert result.completed, result.reason
+    robot_tasks = {e.task_id for e in statuses}
+    assert robot_tasks, "the robot had tasks and reported on them"
+    for task_id in robot_tasks:
+        mine = [e for e in statuses if e.task_id == task_id]
+        assert [(e.activity, e.location, e.speed_override, e.step) for e in mine] == [
+            (RobotActivity.MOVING, None, 1.0, ""),
+            (RobotActivity.STOPPED, "P2", 0.0, ""),
+            (RobotActivity.WORKING, "P2", 1.0, "fasten"),
+        ]
 
 
 # -- the log and many shifts ---------------------------------------------------------------------
