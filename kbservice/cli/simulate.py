@@ -32,6 +32,8 @@ from kbservice.cli.main import EXIT_OK, CliError
 
 if TYPE_CHECKING:
     import soho
+    from kbservice.cli.shift_report import BatchTimeline, TaskRecord
+    from kbservice.robotics.wiring import StationShift
     from compiler import CompilationResult
     from planner.domain.model import Domain, Problem
     from planner.domain.plan import Plan
@@ -68,6 +70,7 @@ class PreparedShift:
     compiled: CompilationResult
     plan: Plan
     solve_s: float
+    goals: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -94,6 +97,16 @@ class ShiftReport:
     records_written: int
     wall_s: float
     solve_s: float
+    robot: str = "standin"
+    safety_stops: int | None = None
+    min_separation_m: float | None = None
+    tasks: tuple[TaskRecord, ...] = ()
+    timelines: tuple[BatchTimeline, ...] = ()
+
+    @property
+    def executed_valid(self) -> bool:
+        """Return whether the validator accepts every batch's executed timeline."""
+        return all(t.executed_valid for t in self.timelines)
 
     @property
     def human_idle_s(self) -> float:
@@ -137,6 +150,13 @@ class ShiftReport:
             "wall_s": round(self.wall_s, 3),
             "solve_s": round(self.solve_s, 3),
             "speedup": round(self.speedup, 1),
+            "robot": self.robot,
+            "safety_stops": self.safety_stops,
+            "min_separation_m": None
+            if self.min_separation_m is None
+            else round(self.min_separation_m, 4),
+            "tasks_completed": sum(t.outcome == "completed" for t in self.tasks),
+            "executed_valid": self.executed_valid,
         }
 
 
@@ -285,16 +305,19 @@ def prepare_shift(
             f"{plan.status.value} in {elapsed:.1f} s",
             hint="give the planner more time (--time-limit) or simulate fewer pallets",
         )
-    return PreparedShift(profile.iri, generic, compiled, plan, elapsed)
+    return PreparedShift(profile.iri, generic, compiled, plan, elapsed, tuple(goals))
 
 
 @dataclass(frozen=True, slots=True)
 class BatchRun:
-    """One batch executed: the executive's result, wall seconds, records learned."""
+    """One batch executed: the executive's result, wall seconds, records learned, its tasks and
+    its planned and executed timelines."""
 
     result: ExecutionResult
     wall_s: float
     records: int
+    tasks: tuple[TaskRecord, ...]
+    timeline: BatchTimeline
 
 
 def run_prepared_shift(
@@ -308,9 +331,14 @@ def run_prepared_shift(
     replan_time_limit_s: float = 3.0,
     learn: bool = False,
     log: Path | None = None,
+    station: StationShift | None = None,
+    number: int = 0,
 ) -> BatchRun:
-    """Run one planned batch on the simulated clock with a simulated worker and robot."""
+    """Run one planned batch on the simulated clock with a simulated worker and a robot: the
+    PyBullet station's (`station`) or a stand-in sampling within the plan's bounds."""
+    from kbservice.cli.shift_report import TaskRecorder, batch_timeline
     from kbservice.learning import PerformanceLearner
+    from kbservice.robotics.wiring import follow_worker
     from planner.executive import (
         ExecutionLog,
         Executive,
@@ -335,7 +363,8 @@ def run_prepared_shift(
         ),
         seed=seed,
     )
-    robot = SimulatedRobot(
+    station_port = station.port(clock) if station is not None else None
+    robot = station_port or SimulatedRobot(
         clock, RobotBehaviour(failure_probability=faults.robot_failures), seed=seed + 1
     )
     executive = Executive(
@@ -351,6 +380,10 @@ def run_prepared_shift(
         ),
         function_of=_traced(compiled),
     )
+    recorder = TaskRecorder(number)
+    executive.bus.subscribe(recorder)
+    if station_port is not None:
+        executive.bus.subscribe(follow_worker(station_port))
     learner = None
     if learn:
         learner = PerformanceLearner(
@@ -366,8 +399,11 @@ def run_prepared_shift(
     finally:
         if execution_log is not None:
             execution_log.close()
+    wall = time.perf_counter() - started
     records = 0 if learner is None else sum(r.record is not None for r in learner.records)
-    return BatchRun(result, time.perf_counter() - started, records)
+    tasks = recorder.with_robot(station_port.log) if station_port else recorder.records
+    timeline = batch_timeline(number, prepared.goals, prepared.plan, result)
+    return BatchRun(result, wall, records, tuple(tasks), timeline)
 
 
 def simulate_shift(
@@ -385,6 +421,7 @@ def simulate_shift(
     learn: bool = False,
     log: Path | None = None,
     plans: dict[tuple[str, bool, tuple[str, ...]], PreparedShift] | None = None,
+    station: StationShift | None = None,
 ) -> ShiftReport:
     """Simulate a shift: the pallets in batches of `batch_size` (0: all at once), each batch
     compiled, planned and run after the previous one, as a cell's sessions would be.
@@ -436,6 +473,8 @@ def simulate_shift(
             replan_time_limit_s=replan_time_limit_s,
             learn=learn,
             log=log,
+            station=station,
+            number=number,
         )
         runs.append(run)
         if not run.result.completed:
@@ -484,6 +523,13 @@ def simulate_shift(
         records_written=sum(r.records for r in runs),
         wall_s=sum(r.wall_s for r in runs),
         solve_s=solve_s,
+        robot="standin" if station is None else "station",
+        safety_stops=None if station is None else station.safety_stops,
+        min_separation_m=None
+        if station is None or math.isinf(station.min_separation_m)
+        else station.min_separation_m,
+        tasks=tuple(t for r in runs for t in r.tasks),
+        timelines=tuple(r.timeline for r in runs),
     )
 
 

@@ -221,10 +221,15 @@ def _workpieces(
     for goal_iri, pieces in sorted(_goal_pieces(knowledge).items()):
         goal = next(g for g in knowledge.goals if g.iri == goal_iri)
         pallet = objects.get(goal.workpiece or "")
-        # The pallet itself is the target of the pallet moves; the robot handles the pieces.
-        for piece_iri in sorted(p for p in pieces if p in objects and p != goal.workpiece):
+        fixtures = set(pallet.fixtures) if pallet else set()
+        nuts = [objects[f] for f in sorted(fixtures) if f in objects]
+        # The pallet itself is the target of the pallet moves and its nut (a fixture) the target
+        # of the screwing; the robot's workpiece is the piece mounted on the pallet.
+        carried = sorted(
+            p for p in pieces if p in objects and p != goal.workpiece and p not in fixtures
+        )
+        for piece_iri in carried:
             piece = objects[piece_iri]
-            nuts = [objects[f] for f in (pallet.fixtures if pallet else ()) if f in objects]
             screw = nuts[0].grasp_offset if nuts else None
             name = (pallet.label if pallet and pallet.label else None) or _local(piece_iri)
             workpieces.append(
@@ -244,6 +249,8 @@ def _workpieces(
                 )
             )
             name_of_piece[piece.iri] = name
+            for nut in nuts:
+                name_of_piece.setdefault(nut.iri, name)  # screwing works on the piece's pallet
             if goal.workpiece:
                 name_of_piece.setdefault(goal.workpiece, name)  # the pallet moves carry it
     return tuple(workpieces), name_of_piece

@@ -8,8 +8,9 @@ from typing import Any
 
 from compiler import Trace, TraceKind
 from kbservice.robotics.layout import robot_catalog
-from kbservice.robotics.station import StationRobotPort
+from kbservice.robotics.station import RobotProcess, StationLog, StationRobotPort
 from planner.domain import AgentKind
+from planner.executive.clock import SimulatedClock
 from planner.executive.events import (
     ExecutionEvent,
     TaskCompleted,
@@ -74,3 +75,41 @@ def function_of(trace: Trace | None) -> Callable[[str, str], str | None] | None:
         return iris[0] if iris else None
 
     return lookup
+
+
+class StationShift:
+    """The simulated station over a whole simulated shift: one robot process whose world (pieces,
+    pallets, nuts) carries over from batch to batch, and a port per batch on that batch's clock."""
+
+    def __init__(self, knowledge: CellKnowledge, *, process: RobotProcess | None = None) -> None:
+        self.catalog = robot_catalog(knowledge)
+        self._process = process or RobotProcess(self.catalog.layout)
+        self.logs: list[StationLog] = []
+
+    def port(self, clock: SimulatedClock) -> StationRobotPort:
+        """Return the robot port of one batch run on `clock`."""
+        port = StationRobotPort(
+            self.catalog, now=clock.now, schedule=clock.call_at, process=self._process
+        )
+        self.logs.append(port.log)
+        return port
+
+    @property
+    def min_separation_m(self) -> float:
+        """Return the smallest robot–worker separation of the shift (metres; inf if never near)."""
+        return min((log.min_separation_m for log in self.logs), default=float("inf"))
+
+    @property
+    def safety_stops(self) -> int:
+        """Return the shift's speed-and-separation stops."""
+        return sum(log.safety_stops for log in self.logs)
+
+    def close(self) -> None:
+        """End the robot process."""
+        self._process.close()
+
+    def __enter__(self) -> StationShift:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

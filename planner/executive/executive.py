@@ -780,6 +780,7 @@ class Executive:
             plan_version=self._run.version,
             final_plan=self._run.plan,
             final_domain=self._run.domain,
+            final_problem=self._run.problem,
             executed=dict(self._run.dispatcher.executed),
             subscriber_errors=self.bus.errors,
         )

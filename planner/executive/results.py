@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
-from planner.domain.model import Domain
-from planner.domain.plan import Plan
+from planner.domain.model import Bounds, Domain, Problem
+from planner.domain.plan import NetworkConstraint, Plan, PlanNetwork, PlanTimeline, TokenKind
 from planner.executive.events import AgentUsage, FailureKind, StopCause, SubscriberError
 
 
@@ -109,8 +109,8 @@ class ExecutionResult:
 
     `cycle_time_s` is from the start of the shift to its end (the last goal done, or the stop);
     `usage` the busy and idle seconds of each agent; `replans` every repair; `final_plan` and
-    `final_domain` the last plan run and its domain, `executed` its executed time points (plan
-    units).
+    `final_domain` (and `final_problem`) the last plan run and its domain, `executed` its
+    executed time points (plan units).
     """
 
     status: ExecutionStatus
@@ -125,8 +125,61 @@ class ExecutionResult:
     final_domain: Domain
     executed: Mapping[str, float] = field(default_factory=dict)
     subscriber_errors: tuple[SubscriberError, ...] = ()
+    final_problem: Problem | None = None
 
     @property
     def completed(self) -> bool:
         """Return whether every goal was achieved."""
         return self.status is ExecutionStatus.COMPLETED
+
+    def executed_plan(self) -> Plan:
+        """Return the final plan as it was executed: every token at its executed times.
+
+        Times are rounded to whole plan units (rounding keeps every integer difference
+        constraint an execution met). The network pins each point to its time, so
+        `planner.validate.validate_plan(final_domain, final_problem, executed_plan(),
+        observed=True)` checks the executed timeline itself. A token with a point that never happened (a stopped
+        shift) keeps its scheduled times and is named in the plan's notes.
+        """
+        origin = self.final_plan.network.origin if self.final_plan.network else "origin"
+        times = {point: round(t) for point, t in self.executed.items()}
+        missing: list[str] = []
+        timelines = []
+        for timeline in self.final_plan.timelines:
+            tokens = []
+            for token in timeline.tokens:
+                if token.kind is TokenKind.FILL:
+                    continue  # gap fillers were the plan's guess; the validator fills real gaps
+                start = times.get(token.start_point)
+                end = times.get(token.end_point)
+                if start is None or end is None:
+                    missing.append(token.id)
+                    start = token.scheduled_start if start is None else start
+                    end = token.scheduled_end if end is None else end
+                    times.setdefault(token.start_point, start)
+                    times.setdefault(token.end_point, end)
+                tokens.append(
+                    replace(
+                        token,
+                        start=Bounds(start, start),
+                        end=Bounds(end, end),
+                        scheduled_start=start,
+                        scheduled_end=end,
+                    )
+                )
+            timelines.append(
+                PlanTimeline(timeline.component, timeline.timeline, timeline.role, tuple(tokens))
+            )
+        points = tuple(sorted(p for p in times if p != origin))
+        network = PlanNetwork(
+            timepoints=(origin, *points),
+            constraints=tuple(
+                NetworkConstraint(origin, p, times[p], times[p], "executed") for p in points
+            ),
+            contingent=(),
+            origin=origin,
+        )
+        notes = self.final_plan.notes
+        if missing:
+            notes = (*notes, f"not executed (scheduled times kept): {', '.join(missing)}")
+        return replace(self.final_plan, timelines=tuple(timelines), network=network, notes=notes)

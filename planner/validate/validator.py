@@ -31,13 +31,21 @@ from planner.validate.report import ValidationReport, Violation, ViolationKind
 from planner.validate.transitions import fillable
 
 
-def validate_plan(domain: Domain, problem: Problem, plan: Plan) -> ValidationReport:
-    """Return every way `plan` breaks the semantics of `domain` and `problem`."""
-    return _Validator(domain, problem, plan).run()
+def validate_plan(
+    domain: Domain, problem: Problem, plan: Plan, *, observed: bool = False
+) -> ValidationReport:
+    """Return every way `plan` breaks the semantics of `domain` and `problem`.
+
+    `observed`: the plan's times happened (an executed timeline, e.g. the executive's
+    `ExecutionResult.executed_plan()`): contingent durations were observed, so they are checked
+    against their bounds like any other instead of as contingent links of the network.
+    """
+    return _Validator(domain, problem, plan, observed=observed).run()
 
 
 class _Validator:
-    def __init__(self, domain: Domain, problem: Problem, plan: Plan) -> None:
+    def __init__(self, domain: Domain, problem: Problem, plan: Plan, *, observed: bool) -> None:
+        self.observed = observed
         self.domain = domain
         self.problem = problem
         self.plan = plan
@@ -270,7 +278,7 @@ class _Validator:
         value = self.domain.state_variable(token.component).value(token.value)
         assert self.plan.network is not None and self.network is not None
         links = [c for c in self.plan.network.contingent if c.source == token.start_point]
-        if value.controllability.contingent:
+        if value.controllability.contingent and not self.observed:
             link = next((c for c in links if c.target == token.end_point), None)
             if link is None:
                 self.add(

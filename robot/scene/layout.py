@@ -238,6 +238,12 @@ class StationLayout:
                     )
                 index[key] = place
         object.__setattr__(self, "_index", index)
+        names = [p.name for p in self.workpieces]
+        for name in sorted({n for n in names if names.count(n) > 1}):
+            raise LayoutError(
+                f"layout {self.name!r}: {name!r} names {names.count(name)} workpiece types; a "
+                "task names the workpiece it handles, so give every type a unique name"
+            )
         _check_boxes(self)
         if self.track.travel <= 0.0:
             raise LayoutError(f"layout {self.name!r}: the track has zero length; set its end")

@@ -122,3 +122,19 @@ def test_a_crashed_robot_process_is_a_failed_task_not_a_crash(catalog: RobotCata
         assert result is RobotResult.FAILED and code == "process_crashed"
     finally:
         port.close()
+
+
+def test_the_robot_unmounts_the_piece_it_unscrewed(catalog: RobotCatalog) -> None:
+    """The piece on the pallet, not the pallet's nut, is what the gripper closes on."""
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        port.worker_completed(LUS + "f_place_1121_p0p2_human")
+        recorder = Recorder(clock)
+        port.request(_request(LUS + "f_unscrew_1121_p2_robot", "t1"), recorder)
+        clock.wait(10_000.0, threading.Event())
+        port.request(_request(LUS + "f_unmount_1121_p2_robot", "t2"), recorder)
+        clock.wait(20_000.0, threading.Event())
+        assert [code for _, _, code, _ in recorder.outcomes] == ["success", "success"]
+    finally:
+        port.close()

@@ -34,6 +34,12 @@ def test_unknown_names_say_what_is_known(layout: StationLayout) -> None:
         layout.workpiece("9999")
 
 
+def test_two_workpiece_types_of_one_name_are_rejected(layout: StationLayout) -> None:
+    twin = dataclasses.replace(layout.workpieces[0], label="twin", iri="")
+    with pytest.raises(LayoutError, match="names 2 workpiece types"):
+        dataclasses.replace(layout, workpieces=(*layout.workpieces, twin))
+
+
 def test_duplicate_labels_are_rejected(layout: StationLayout) -> None:
     p0, p1 = layout.positions[0], layout.positions[1]
     clash = dataclasses.replace(p1, label=p0.label)
