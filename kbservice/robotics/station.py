@@ -17,11 +17,13 @@ import multiprocessing.connection
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from kbservice.robotics.layout import LayoutMappingError, RobotCatalog
 from planner.executive.ports import (
     PlannedTrajectory,
+    RobotActivity,
     RobotFeedback,
     RobotResult,
     RobotTaskRequest,
@@ -53,6 +55,18 @@ class TaskSummary:
     safety_stops: int
     overruns: int
     planning_time_s: float
+    steps: tuple[StepSummary, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class StepSummary:
+    """One skill step of an executed task: what the worker's display shows about it."""
+
+    name: str
+    location: str  # the layout's place name
+    moving: bool
+    duration_s: float  # simulated
+    override_changes: tuple[tuple[float, float], ...]  # (s from the step's start, override)
 
 
 @dataclass
@@ -132,6 +146,16 @@ def _serve(
                         safety_stops=int(result.safety_stops),
                         overruns=int(result.overruns),
                         planning_time_s=float(result.planning_time_s),
+                        steps=tuple(
+                            StepSummary(
+                                s.name,
+                                s.location,
+                                s.moving,
+                                float(s.duration_s),
+                                tuple((float(a), float(b)) for a, b in s.override_changes),
+                            )
+                            for s in result.skills
+                        ),
                     )
                 )
             elif kind == "clock":
@@ -203,6 +227,15 @@ class RobotProcess:
             self._process.kill()
 
 
+@dataclass(frozen=True, slots=True)
+class _Status:
+    task_id: str
+    activity: RobotActivity
+    location: str | None
+    override: float
+    step: str
+
+
 def _crashed(message: str) -> TaskSummary:
     return TaskSummary("process_crashed", 0.0, message, (), float("inf"), 0, 0, 0.0)
 
@@ -259,6 +292,7 @@ class StationRobotPort:
         self._schedule(
             start + summary.duration_s / 2, lambda: self._report_progress(task.task_id, feedback)
         )
+        self._schedule_statuses(task.task_id, feedback, start, summary)
         result = _RESULT_OF_CODE.get(summary.code, RobotResult.FAILED)
         self._schedule(
             start + summary.duration_s,
@@ -340,6 +374,41 @@ class StationRobotPort:
         try:
             return avatar_motion_for(task, self.catalog.layout)
         except Exception:
+            return None
+
+    def _schedule_statuses(
+        self, task_id: str, feedback: RobotFeedback, start: float, summary: TaskSummary
+    ) -> None:
+        """Replay the task's steps as status reports: moving or working where, and every change
+        of the speed override (zero: stopped by speed-and-separation monitoring)."""
+        offset = start
+        for step in summary.steps:
+            location = self._iri_of(step.location)
+            activity = RobotActivity.MOVING if step.moving else RobotActivity.WORKING
+            changes = step.override_changes or ((0.0, 1.0),)
+            for delay, override in changes:
+                state = RobotActivity.STOPPED if override <= 0.0 else activity
+                report = _Status(task_id, state, location, override, step.name)
+                self._schedule(offset + delay, partial(self._report_status, feedback, report))
+            offset += step.duration_s
+
+    def _report_status(self, feedback: RobotFeedback, status: _Status) -> None:
+        if status.task_id in self._cancelled or self._halted:
+            return
+        feedback.status(
+            status.task_id,
+            status.activity,
+            location=status.location,
+            speed_override=status.override,
+            step=status.step,
+        )
+
+    def _iri_of(self, place: str) -> str | None:
+        if not place:
+            return None
+        try:
+            return self.catalog.layout.place(place).iri or None
+        except Exception:  # a step at a place the layout does not know: no location to show
             return None
 
     def _report_progress(self, task_id: str, feedback: RobotFeedback) -> None:

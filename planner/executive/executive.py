@@ -73,6 +73,12 @@ class _Stop:
     halted_at: float
 
 
+#: A task that keeps reporting (a robot slowed or held by speed-and-separation monitoring says
+#: what it is doing) is late, not stuck: it may overrun this many times the limit before it is
+#: abandoned.
+OVERRUNS_WITH_PROGRESS = 4
+
+
 class Executive:
     """Run one shift: a plan, its domain and problem, the ports, a clock and a replanner.
 
@@ -401,6 +407,7 @@ class Executive:
                     TaskStarted, **self._task_fields(task), delay_s=report.stamp - task.requested_at
                 )
         elif kind is ReportKind.PROGRESS:
+            task.reported = True
             self._publish(TaskProgress, **self._task_fields(task), fraction=report.fraction)
         elif kind is ReportKind.TRAJECTORY:
             assert report.trajectory is not None
@@ -409,6 +416,7 @@ class Executive:
             )
         elif kind is ReportKind.STATUS:
             assert report.activity is not None
+            task.reported = True
             self._publish(
                 RobotStatusChanged,
                 **self._task_fields(task),
@@ -543,6 +551,9 @@ class Executive:
 
     def _overrun(self, task: OpenTask) -> None:
         task.overruns += 1
+        if not task.reported:
+            task.silent_overruns += 1
+        task.reported = False
         upper = self._run.duration_bounds(self._run.index.tokens[task.token])[1]
         self._publish(
             TaskFailed,
@@ -552,10 +563,12 @@ class Executive:
             message=f"still running past its upper bound ({upper * self._time.unit_s:g} s)",
             robot_result=None,
         )
-        if task.overruns > self.options.max_overruns_per_task:
+        limit = self.options.max_overruns_per_task
+        if task.silent_overruns > limit or task.overruns > OVERRUNS_WITH_PROGRESS * limit:
             self._halt(
                 StopCause.TASK_ABANDONED,
-                f"{task.value} on {task.component} overran its bound {task.overruns} times",
+                f"{task.value} on {task.component} overran its bound {task.overruns} times"
+                + ("" if task.silent_overruns > limit else " while still reporting progress"),
                 "executive",
             )
             return

@@ -20,7 +20,9 @@ class ExecutiveOptions:
     upper bound more (the remainder's bounds in the new plan).
     `exclude_on`: failures after which the failed alternative is excluded, so another agent
     gets the work if the domain allows one (a worker's mistake is simply redone).
-    Limits end the shift with a stated cause instead of looping: `max_overruns_per_task`,
+    Limits end the shift with a stated cause instead of looping: `max_overruns_per_task`
+    (overruns with no progress or status report in between; a task that keeps reporting, like a
+    robot held by speed-and-separation monitoring, gets four times as many),
     `max_consecutive_no_shows` (per worker), `max_consecutive_failures` (per agent value),
     `max_replans`. `replan_time_limit_s` is the planner's time limit for one repair; when it
     finds no plan in that time it is asked once more with `replan_retry_time_limit_s`.
@@ -138,8 +140,8 @@ class ExecutionResult:
         Times are rounded to whole plan units (rounding keeps every integer difference
         constraint an execution met). The network pins each point to its time, so
         `planner.validate.validate_plan(final_domain, final_problem, executed_plan(),
-        observed=True)` checks the executed timeline itself. A token with a point that never happened (a stopped
-        shift) keeps its scheduled times and is named in the plan's notes.
+        observed=True)` checks the executed timeline itself. A token with a point that never
+        happened (a stopped shift) keeps its scheduled times and is named in the plan's notes.
         """
         origin = self.final_plan.network.origin if self.final_plan.network else "origin"
         times = {point: round(t) for point, t in self.executed.items()}

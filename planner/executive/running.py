@@ -35,6 +35,8 @@ class OpenTask:
     completed_at: float | None = None  # a completion the plan cannot take yet
     hold_until_u: float | None = None
     overruns: int = 0
+    silent_overruns: int = 0  # overruns with no report from the port since the one before
+    reported: bool = False  # a progress or status report since the last overrun
 
 
 @dataclass

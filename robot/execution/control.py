@@ -43,6 +43,23 @@ class ExecutionStatus(StrEnum):
     TIMEOUT = "timeout"  # held up (slowed or stopped) longer than allowed
 
 
+#: How far the speed override must move before a change is reported (see ExecutionReport).
+OVERRIDE_REPORT_STEP = 0.1
+#: A standstill shorter than this is not reported: the monitor ramps every motion up from zero.
+MIN_REPORTED_STOP_S = 0.25
+
+
+def _lasting(changes: list[tuple[float, float]]) -> tuple[tuple[float, float], ...]:
+    """Return the override changes without the standstills shorter than MIN_REPORTED_STOP_S."""
+    kept = []
+    for i, (t, override) in enumerate(changes):
+        following = changes[i + 1][0] if i + 1 < len(changes) else math.inf
+        if override <= 0.0 and following - t < MIN_REPORTED_STOP_S:
+            continue
+        kept.append((t, override))
+    return tuple(kept)
+
+
 @dataclass(frozen=True, slots=True)
 class ControlSettings:
     """Rate, budget and limits of the control loop."""
@@ -75,6 +92,9 @@ class ExecutionReport:
     tcp_path: FloatArray = field(default_factory=lambda: np.empty((0, 3)))
     max_tick_s: float = 0.0  # the longest tick's compute (CPU) time
     mean_tick_s: float = 0.0  # the mean tick compute (CPU) time
+    # (s from the start, override) whenever the override moved by OVERRIDE_REPORT_STEP or
+    # stopped or resumed: what the worker's display shows, without a sample per tick
+    override_changes: tuple[tuple[float, float], ...] = ()
 
     @property
     def end_time_s(self) -> float:
@@ -134,6 +154,7 @@ class ControlLoop:
         previous_override = self._last_override
         overran = False
         tcp: list[FloatArray] = []
+        changes: list[tuple[float, float]] = []
         contacts: tuple[Contact, ...] = ()
         status = ExecutionStatus.COMPLETED
         self._positions[self._finger_slots] = world.finger_positions()
@@ -173,6 +194,12 @@ class ControlLoop:
                     break
             if ticks % settings.record_every == 0:
                 tcp.append(world.link_transform(world.gripper_tcp_link)[:3, 3])
+            if (
+                not changes
+                or abs(override - changes[-1][1]) >= OVERRIDE_REPORT_STEP
+                or (override <= 0.0) != (changes[-1][1] <= 0.0)
+            ):
+                changes.append((t - start_time_s, override))
             remaining = nominal - tau
             if override <= 0.0 and remaining > 0.0:
                 stopped_time += dt
@@ -216,4 +243,5 @@ class ControlLoop:
             tcp_path=np.vstack(tcp),
             max_tick_s=max_tick,
             mean_tick_s=tick_sum / ticks if ticks else 0.0,
+            override_changes=_lasting(changes),
         )

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Iterable
+from dataclasses import replace
 
 import numpy as np
 import pybullet as pb
@@ -271,6 +272,10 @@ class RobotExecutor:
                     telemetry.skills.append(
                         SkillResult(name, failure.code, 0.0, message=failure.message)
                     )
+            telemetry.skills[before:] = [
+                replace(r, location=step.location, moving=isinstance(step, Reach))
+                for r in telemetry.skills[before:]
+            ]
             for result in telemetry.skills[before:]:
                 emit(
                     Progress(

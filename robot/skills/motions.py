@@ -248,6 +248,7 @@ class MotionRunner:
                 message=message,
                 min_separation_m=report.min_separation_m,
                 safety_stops=report.safety_stops,
+                override_changes=report.override_changes,
             )
         )
         if code is not ResultCode.SUCCESS:

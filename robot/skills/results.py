@@ -39,6 +39,9 @@ class SkillResult:
     message: str = ""
     min_separation_m: float = math.inf
     safety_stops: int = 0
+    location: str = ""  # the place the step works at (layout name)
+    moving: bool = False  # a planned transit between places (else work at `location`)
+    override_changes: tuple[tuple[float, float], ...] = ()  # (s from the step's start, override)
 
 
 @dataclass(frozen=True, slots=True)

@@ -14,7 +14,12 @@ import soho
 from kbservice.robotics.layout import RobotCatalog, robot_catalog
 from kbservice.robotics.station import RobotProcess, StationRobotPort
 from planner.executive.clock import SimulatedClock
-from planner.executive.ports import PlannedTrajectory, RobotResult, RobotTaskRequest
+from planner.executive.ports import (
+    PlannedTrajectory,
+    RobotActivity,
+    RobotResult,
+    RobotTaskRequest,
+)
 from tests.conftest import ONTOLOGIES
 
 pytestmark = [pytest.mark.needs_java, pytest.mark.slow]
@@ -36,12 +41,24 @@ class Recorder:
         self.clock = clock
         self.outcomes: list[tuple[float, RobotResult, str, float | None]] = []
         self.trajectories: list[PlannedTrajectory] = []
+        self.statuses: list[tuple[float, RobotActivity, str | None, float]] = []
 
     def progress(self, task_id: str, fraction: float) -> None:
         pass
 
     def trajectory(self, task_id: str, trajectory: PlannedTrajectory) -> None:
         self.trajectories.append(trajectory)
+
+    def status(
+        self,
+        task_id: str,
+        activity: RobotActivity,
+        *,
+        location: str | None = None,
+        speed_override: float = 1.0,
+        step: str = "",
+    ) -> None:
+        self.statuses.append((self.clock.now(), activity, location, speed_override))
 
     def outcome(
         self,
@@ -91,6 +108,12 @@ def test_a_robot_task_runs_in_the_station_after_the_worker_brings_the_pallet(
         assert when == pytest.approx(measured)  # reported on the executive's clock
         assert recorder.trajectories and recorder.trajectories[0].positions
         assert port.log.executed[0][1].code == "success"
+        # the steps replayed as statuses: travel there, then work at P1, in time order
+        activities = [a for _, a, _, _ in recorder.statuses]
+        assert activities[0] is RobotActivity.MOVING and RobotActivity.WORKING in activities
+        assert LUS + "position_p1" in {where for _, _, where, _ in recorder.statuses}
+        times = [t for t, _, _, _ in recorder.statuses]
+        assert times == sorted(times) and times[-1] <= when
     finally:
         port.close()
 

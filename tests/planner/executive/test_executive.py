@@ -648,6 +648,65 @@ def test_robot_status_reports_become_events_in_order_with_the_override_clamped()
         ]
 
 
+@pytest.mark.parametrize("reporting", [False, True])
+def test_a_late_robot_that_keeps_reporting_is_waited_for_a_silent_one_abandoned(
+    reporting: bool,
+) -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = solver(domain, problem)
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    class SlowRobot:
+        """Takes over twice its upper bound (held by the worker's presence, say)."""
+
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            upper = task.bounds_s[1] or task.expected_s
+            total = 2.2 * upper
+            if reporting:
+                for k in range(1, 12):
+                    threading.Timer(
+                        total * k / 12,
+                        feedback.status,
+                        (task.task_id, RobotActivity.STOPPED),
+                        {"speed_override": 0.0},
+                    ).start()
+            threading.Timer(total, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def halt(self) -> None:
+            pass
+
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=Human(),
+        robot=SlowRobot(),
+        clock=WallClock(),
+        replanner=solver,
+        options=ExecutiveOptions(max_overruns_per_task=2),
+    )
+    result = executive.run()
+    if reporting:
+        assert result.completed, result.reason
+    else:
+        assert result.cause is StopCause.TASK_ABANDONED, result.reason
+
+
 # -- the log and many shifts ---------------------------------------------------------------------
 
 

@@ -44,6 +44,8 @@ def test_with_the_worker_far_away_the_robot_runs_at_nominal_speed(world: CellWor
     assert report.duration_s == pytest.approx(trajectory.duration, abs=0.005)
     assert report.mean_override == pytest.approx(1.0, abs=1e-3)
     assert report.safety_stops == 0
+    assert [s for _, s in report.override_changes][-1] == pytest.approx(1.0, abs=1e-3)
+    assert all(s > 0 for _, s in report.override_changes)  # the ramp-up is not a stop
     assert report.ticks == pytest.approx(trajectory.duration / 0.002, abs=2)
     assert report.final_configuration == pytest.approx(trajectory.end)
     assert report.tcp_path[-1][0] - report.tcp_path[0][0] == pytest.approx(2.0, abs=1e-3)
@@ -80,6 +82,11 @@ def test_the_robot_slows_near_the_worker_and_finishes_when_she_leaves(world: Cel
     assert report.duration_s > trajectory.duration + 0.5
     assert report.mean_override < 0.9
     assert report.final_configuration == pytest.approx(trajectory.end)
+    # the display's record: slowed (and held) while she stood there, full speed once she left
+    times = [t for t, _ in report.override_changes]
+    assert times == sorted(times) and times[-1] <= report.duration_s
+    assert min(s for _, s in report.override_changes) < 0.5
+    assert report.override_changes[-1][1] == pytest.approx(1.0, abs=0.1)
 
 
 def test_a_stop_request_halts_the_motion_at_once(world: CellWorld) -> None:
