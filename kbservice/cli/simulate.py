@@ -32,9 +32,9 @@ from kbservice.cli.main import EXIT_OK, CliError
 
 if TYPE_CHECKING:
     import soho
+    from compiler import CompilationResult
     from kbservice.cli.shift_report import BatchTimeline, TaskRecord
     from kbservice.robotics.wiring import StationShift
-    from compiler import CompilationResult
     from planner.domain.model import Domain, Problem
     from planner.domain.plan import Plan
     from planner.executive import AgentUsage, ExecutionResult, Replanner, TaskTruth
