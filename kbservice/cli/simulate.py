@@ -601,6 +601,21 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
         "knowledge base, and the profile error is given again after them)",
     )
     parser.add_argument("--log", type=Path, metavar="FILE", help="execution log (JSON lines)")
+    parser.add_argument(
+        "--robot",
+        choices=("station", "standin"),
+        default="station",
+        help="station: the simulated UR10e (PyBullet, motion planning, speed-and-separation "
+        "monitoring, the worker's avatar) in its own process (default); standin: durations "
+        "sampled within the plan's bounds (fast)",
+    )
+    parser.add_argument(
+        "--report",
+        type=Path,
+        metavar="DIR",
+        help="write the report there: report.json, tasks.csv, each batch's plan and executed "
+        "timeline (JSON) and their Gantt charts (SVG)",
+    )
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     parser.set_defaults(handler=run_simulate)
 
@@ -621,6 +636,18 @@ def run_simulate(args: argparse.Namespace) -> int:
     profile = find_worker(knowledge, args.worker)
     if args.batch < 0:
         raise CliError(f"--batch {args.batch} must be 0 (all at once) or more")
+    station = None
+    if args.robot == "station":
+        from kbservice.robotics.layout import LayoutMappingError
+        from kbservice.robotics.wiring import StationShift
+
+        try:
+            station = StationShift(knowledge)
+        except LayoutMappingError as error:
+            raise CliError(
+                f"the robot cannot be simulated in this cell: {error}",
+                hint="complete the geometry the message names, or run with --robot standin",
+            ) from None
     try:
         goals = batch(knowledge, args.pallets, args.goal)
         report = simulate_shift(
@@ -637,9 +664,17 @@ def run_simulate(args: argparse.Namespace) -> int:
             replan_time_limit_s=args.replan_time_limit,
             learn=args.learn,
             log=args.log,
+            station=station,
         )
     except KeyError as error:
         raise CliError(str(error).strip("'\"")) from None
+    finally:
+        if station is not None:
+            station.close()
+    if args.report is not None:
+        from kbservice.cli.shift_report import write_report
+
+        write_report(args.report, report.to_dict(), report.tasks, report.timelines)
     if args.json:
         print(json.dumps(report.to_dict(), indent=2, ensure_ascii=False))
     else:
@@ -677,6 +712,18 @@ def _text(report: ShiftReport) -> str:
             f"{report.records_written} records"
         )
     lines.append(error)
+    if report.robot == "station":
+        separation = (
+            "never near" if report.min_separation_m is None else f"{report.min_separation_m:.3f} m"
+        )
+        lines.append(
+            f"  robot (PyBullet)  {report.safety_stops or 0:9d} safety stops, "
+            f"minimum separation {separation}"
+        )
+    lines.append(
+        "  executed timeline "
+        + ("accepted by the validator" if report.executed_valid else "REJECTED by the validator")
+    )
     lines.append(
         f"  simulated in {report.wall_s:.2f} s wall ({report.speedup:.0f}× real time), "
         f"planning {report.solve_s:.2f} s"

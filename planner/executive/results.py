@@ -172,11 +172,14 @@ class ExecutionResult:
             timelines.append(
                 PlanTimeline(timeline.component, timeline.timeline, timeline.role, tuple(tokens))
             )
-        points = tuple(sorted(p for p in times if p != origin))
+        base = self.final_plan.origin
+        points = tuple(sorted(p for p in times if p != origin and times[p] >= base))
         network = PlanNetwork(
             timepoints=(origin, *points),
             constraints=tuple(
-                NetworkConstraint(origin, p, times[p], times[p], "executed") for p in points
+                # distances from the plan's origin (a repaired plan starts at the repair)
+                NetworkConstraint(origin, p, times[p] - base, times[p] - base, "executed")
+                for p in points
             ),
             contingent=(),
             origin=origin,

@@ -33,6 +33,8 @@ def test_a_shift_prints_cycle_time_idle_replans_and_profile_error(
         "1",
         "--log",
         log,
+        "--robot",
+        "standin",
         cache_dir=cache,
     )
     assert result.returncode == 0, result.stderr
@@ -58,6 +60,8 @@ def test_the_generic_profile_and_json_output(cache: Path) -> None:
         "--generic",
         "--json",
         "--no-learn",
+        "--robot",
+        "standin",
         cache_dir=cache,
     )
     assert result.returncode == 0, result.stderr

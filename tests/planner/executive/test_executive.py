@@ -53,6 +53,7 @@ from planner.executive import (
     WorkerBehaviour,
     read_execution_log,
 )
+from planner.validate import validate_plan
 from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station, supportive
 from tests.planner.executive.support import solver
 
@@ -300,6 +301,34 @@ def test_a_task_beyond_its_bound_triggers_a_replan_and_the_goals_are_still_done(
     done = next(e for e in shift.of(TaskCompleted) if e.task_id == failed.task_id)
     assert done.time_s == 17.0 and done.duration_s == 16.0
     assert shift.result.plan_version == 2
+
+
+def test_the_executed_timeline_of_a_repaired_shift_is_one_the_domain_allows() -> None:
+    domain, problem = station(2)
+    shift = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0))
+    )
+    assert shift.result.completed and shift.result.plan_version == 2
+    result = shift.result
+    assert result.final_problem is not None
+    executed = result.executed_plan()
+    report = validate_plan(result.final_domain, result.final_problem, executed, observed=True)
+    assert report.valid, report.violations
+    place = min(
+        (t for t in executed.tokens() if t.value == "place"), key=lambda t: t.scheduled_start
+    )
+    # moving a task's end off its observed time is caught
+    late = replace(place, scheduled_end=place.scheduled_end + 50)
+    timelines = tuple(
+        replace(tl, tokens=tuple(late if t.id == place.id else t for t in tl.tokens))
+        for tl in executed.timelines
+    )
+    assert not validate_plan(
+        result.final_domain,
+        result.final_problem,
+        replace(executed, timelines=timelines),
+        observed=True,
+    ).valid
 
 
 def test_a_no_show_times_out_and_the_task_is_requested_again() -> None:
