@@ -2,7 +2,8 @@
 executed shift, with every event recorded, streamed and learned from.
 
 One session runs on its own thread: plan (`PlanBook`), then `planner.executive.Executive` with
-the interface as its `HumanPort`, the robot stand-in as its `RobotPort` and the session clock.
+the interface as its `HumanPort`, the robot as its `RobotPort` (the PyBullet station in its own
+process, `kbservice.robotics`, or the stand-in that samples durations) and the session clock.
 Its events are appended to the records before they are streamed; completed human tasks become
 performance records (`kbservice.learning`). A report from a device is committed before it is
 handed to the executive, so an acknowledged confirmation survives a crash.
@@ -65,7 +66,7 @@ class SessionOptions:
     """How sessions run: the clock's speed, the planner's limits, the executive's patience."""
 
     time_scale: float = 1.0
-    robot: str = "standin"  # "station": the simulated UR10e (PyBullet) in its own process
+    robot: str = "station"  # the simulated UR10e (PyBullet) in its own process; or "standin"
     planner_time_limit_s: float = 10.0
     no_show_timeout_s: float = 120.0
     max_active: int = 1
@@ -241,6 +242,11 @@ class SessionManager:
         from kbservice.learning import PerformanceLearner
         from planner.solve import SolveOptions, solve
 
+        live = None
+        if self._options.robot == "station":
+            from kbservice.robotics.wiring import LiveStation
+
+            live = LiveStation(self._knowledge.catalog().knowledge)
         clock = ScaledClock(self._options.time_scale)
 
         def replanner(domain: Any, problem: Any, *, time_limit: float) -> Any:
@@ -248,11 +254,8 @@ class SessionManager:
 
         station = None
         robot: Any
-        if self._options.robot == "station":
-            from kbservice.robotics.wiring import station_port
-
-            station = station_port(self._knowledge.catalog().knowledge, clock)
-            robot = station
+        if live is not None:
+            station = robot = live.port(clock)
         else:
             robot = StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF)
         from kbservice.robotics.wiring import follow_worker, function_of

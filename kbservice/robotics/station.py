@@ -12,10 +12,12 @@ paced on the wall clock by a timer thread for a live cell).
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import multiprocessing.connection
 import threading
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from functools import partial
 from typing import Any
@@ -31,6 +33,10 @@ from planner.executive.ports import (
 from robot.scene import layout as rl
 from robot.scene.avatar import avatar_motion_for
 
+_LOG = logging.getLogger(__name__)
+
+#: The station's control rate (Hz).
+CONTROL_RATE_HZ = 125.0
 #: How long to wait for the robot process to answer one task (wall seconds) before calling it hung.
 TASK_TIMEOUT_S = 300.0
 
@@ -169,11 +175,17 @@ class RobotProcess:
     """The robot simulation in a spawned child process, with a thread-safe stop."""
 
     def __init__(self, layout: rl.StationLayout, *, settings: Any = None) -> None:
+        from robot.execution.control import ControlSettings
         from robot.skills.settings import ExecutorSettings
 
         # This process already isolates the robot from the service, so it plans in-process (a
-        # daemonic process may not start the planner's own worker process anyway).
-        settings = settings or ExecutorSettings(use_worker_process=False)
+        # daemonic process may not start the planner's own worker process anyway). It controls
+        # at 125 Hz (a UR CB-series controller's rate): the station then simulates about 20x
+        # faster than real time, enough to stay ahead of a live session's accelerated clock.
+        settings = settings or ExecutorSettings(
+            use_worker_process=False,
+            control=ControlSettings(rate_hz=CONTROL_RATE_HZ, tick_budget_s=1.0 / CONTROL_RATE_HZ),
+        )
         context = multiprocessing.get_context("spawn")
         self._stop = context.Event()
         self._connection, child = context.Pipe()
@@ -211,6 +223,18 @@ class RobotProcess:
         assert isinstance(answer, TaskSummary)
         return answer
 
+    def wait_ready(self, timeout_s: float = 120.0) -> bool:
+        """Return once the child has loaded its simulation (True), or False after `timeout_s`."""
+        with self._lock:
+            try:
+                self._connection.send(("clock",))
+                if not self._connection.poll(timeout_s):
+                    return False
+                self._connection.recv()
+            except (EOFError, BrokenPipeError, ConnectionResetError, OSError):
+                return False
+        return True
+
     def stop_motion(self) -> None:
         """Halt the running motion at its next control tick (any thread, never blocks)."""
         self._stop.set()
@@ -236,6 +260,18 @@ class _Status:
     step: str
 
 
+def _logged(call: Callable[[], None]) -> Callable[[], None]:
+    """Return `call` with its exception logged (a background thread has nobody to raise to)."""
+
+    def run() -> None:
+        try:
+            call()
+        except Exception:
+            _LOG.exception("the robot port's background call failed")
+
+    return run
+
+
 def _crashed(message: str) -> TaskSummary:
     return TaskSummary("process_crashed", 0.0, message, (), float("inf"), 0, 0, 0.0)
 
@@ -254,6 +290,7 @@ class StationRobotPort:
         now: Callable[[], float],
         schedule: Callable[[float, Callable[[], None]], Any],
         process: RobotProcess | None = None,
+        background: bool = False,
     ) -> None:
         self.catalog = catalog
         self.log = StationLog()
@@ -263,6 +300,14 @@ class StationRobotPort:
         self._worker: tuple[rl.HumanTask, float] | None = None
         self._cancelled: set[str] = set()
         self._halted = False
+        # A live cell must not hold the executive while the robot plans and simulates a task
+        # (a worker's confirmation would wait behind it): one thread talks to the process, in
+        # the order the calls came. A simulated shift stays synchronous, hence deterministic.
+        self._talker = (
+            ThreadPoolExecutor(max_workers=1, thread_name_prefix="soho-robot-port")
+            if background
+            else None
+        )
 
     # --- RobotPort --------------------------------------------------------------------------
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
@@ -284,7 +329,18 @@ class StationRobotPort:
                 ),
             )
             return
-        summary = self._process.execute(robot_task, self._worker_path())
+        worker_path = self._worker_path()
+        self._submit(lambda: self._run(task, feedback, robot_task, worker_path, start))
+
+    def _run(
+        self,
+        task: RobotTaskRequest,
+        feedback: RobotFeedback,
+        robot_task: rl.RobotTask,
+        worker_path: Any,
+        start: float,
+    ) -> None:
+        summary = self._process.execute(robot_task, worker_path)
         self.log.executed.append((task.task_id, summary))
         if summary.tcp_paths:
             trajectory = _display_trajectory(summary)
@@ -349,16 +405,24 @@ class StationRobotPort:
 
     def close(self) -> None:
         """End the robot process."""
+        if self._talker is not None:
+            self._talker.shutdown(wait=True, cancel_futures=True)
         self._process.close()
+
+    def _submit(self, call: Callable[[], None]) -> None:
+        if self._talker is None:
+            call()
+        else:
+            self._talker.submit(_logged(call))
 
     # --- internals --------------------------------------------------------------------------
     def _set_piece(self, location: str, piece: str | None) -> None:
         if self._reachable(location):
-            self._process.tell("set_piece", location, piece)
+            self._submit(lambda: self._process.tell("set_piece", location, piece))
 
     def _set_tight(self, location: str, tight: bool) -> None:
         if self._reachable(location):
-            self._process.tell("set_tight", location, tight)
+            self._submit(lambda: self._process.tell("set_tight", location, tight))
 
     def _reachable(self, location: str) -> bool:
         try:

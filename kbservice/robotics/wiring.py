@@ -35,13 +35,25 @@ def scaled_schedule(
     return schedule
 
 
-def station_port(knowledge: CellKnowledge, clock: Any) -> StationRobotPort:
-    """Return the PyBullet robot's port for a session whose clock is `clock` (a ScaledClock)."""
-    return StationRobotPort(
-        robot_catalog(knowledge),
-        now=clock.now,
-        schedule=scaled_schedule(clock.now, clock.wall_delay),
-    )
+class LiveStation:
+    """The PyBullet station of a live session: its process is started (and has loaded the
+    station) before the session clock starts, so the first task does not pay for it."""
+
+    def __init__(self, knowledge: CellKnowledge) -> None:
+        self.catalog = robot_catalog(knowledge)
+        self._process = RobotProcess(self.catalog.layout)
+        self._process.wait_ready()  # one that never comes up fails its first task, reported
+
+    def port(self, clock: Any) -> StationRobotPort:
+        """Return the robot port on `clock` (a ScaledClock): reports paced on the wall clock,
+        the robot process called from a thread of its own so the executive never waits."""
+        return StationRobotPort(
+            self.catalog,
+            process=self._process,
+            now=clock.now,
+            schedule=scaled_schedule(clock.now, clock.wall_delay),
+            background=True,
+        )
 
 
 def follow_worker(port: StationRobotPort) -> Callable[[ExecutionEvent], None]:

@@ -44,7 +44,7 @@ class ExecutionStatus(StrEnum):
 
 
 #: How far the speed override must move before a change is reported (see ExecutionReport).
-OVERRIDE_REPORT_STEP = 0.1
+OVERRIDE_REPORT_STEP = 0.25
 #: A standstill shorter than this is not reported: the monitor ramps every motion up from zero.
 MIN_REPORTED_STOP_S = 0.25
 
@@ -198,6 +198,7 @@ class ControlLoop:
                 not changes
                 or abs(override - changes[-1][1]) >= OVERRIDE_REPORT_STEP
                 or (override <= 0.0) != (changes[-1][1] <= 0.0)
+                or (override >= 1.0) != (changes[-1][1] >= 1.0)  # back to (or off) full speed
             ):
                 changes.append((t - start_time_s, override))
             remaining = nominal - tau

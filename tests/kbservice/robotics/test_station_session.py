@@ -1,0 +1,62 @@
+"""A live production session with the PyBullet robot: the service runs the station in its own
+process, the robot's tasks are planned, simulated and reported on the session clock (path
+first, then what it is doing where, then the outcome), the worker's confirmations drive the
+avatar and the station's state, and the session finishes."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from tests.kbservice.conftest import cell_settings
+from tests.kbservice.support import Cell, start_cell
+from tests.kbservice.test_e2e import run_session
+
+pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
+LUS = "https://soho-cell.org/ontologies/lus_cell#"
+
+
+@pytest.fixture(scope="module")
+def cell(tmp_path_factory: pytest.TempPathFactory, service_cache: Path) -> Iterator[Cell]:
+    settings = cell_settings(
+        tmp_path_factory.mktemp("station-cell"), service_cache, time_scale=5, robot="station"
+    )
+    with start_cell(settings) as served:
+        yield served
+
+
+def test_a_session_with_the_pybullet_robot_finishes_and_reports_what_the_robot_does(
+    cell: Cell,
+) -> None:
+    anna = cell.login("anna")
+    started = cell.client.post(
+        "/api/sessions",
+        headers=anna,
+        json={"worker": "worker_anna", "goals": [{"goal": "0218", "count": 1}]},
+    )
+    assert started.status_code == 202, started.text
+    session_id = started.json()["id"]
+    final, confirmed, _ = run_session(cell, anna, session_id, timeout_s=600)
+    assert confirmed, "the worker had tasks to confirm"
+    assert final["status"] == "finished", final["reason"]
+    robot_done = [t for t in final["executed"] if not t["human"]]
+    assert robot_done, "the robot took part"
+    events = cell.client.get(
+        f"/api/sessions/{session_id}/history", headers=anna, params={"limit": 5000}
+    )
+    assert events.status_code == 200, events.text
+    records = events.json()
+    kinds = [e["kind"] for e in records]
+    assert "trajectory_planned" in kinds and "robot_status" in kinds
+    statuses = [e["data"] for e in records if e["kind"] == "robot_status"]
+    assert {s["activity"] for s in statuses} >= {"moving", "working"}
+    assert any(s["location"] and s["location"].startswith(LUS + "position_p") for s in statuses)
+    # for each robot task: its path before its first status, its statuses before its end
+    for task in robot_done:
+        mine = [e for e in records if e["task"] == task["id"]]
+        order = [e["kind"] for e in mine if e["kind"] != "task_progress"]
+        assert order.index("trajectory_planned") < order.index("robot_status")
+        last_status = max(i for i, k in enumerate(order) if k == "robot_status")
+        assert last_status < order.index("task_completed")
