@@ -234,3 +234,40 @@ def link_problems(page: Page) -> list[str]:
         if fragment and resolved.suffix == ".md" and fragment not in anchors(read_page(resolved)):
             problems.append(f"link ({target}): {resolved.name} has no heading #{fragment}")
     return problems
+
+
+_ROUTE = re.compile(r"\b(GET|POST|PATCH|PUT|DELETE) (/api/[^\s`),;]+)")
+
+
+def _route_key(path: str) -> str:
+    return re.sub(r"\{[^}]*\}", "{}", path.rstrip("/."))
+
+
+def mentioned_routes(text: str) -> set[tuple[str, str]]:
+    """Return the (method, path) pairs a page names, `…/a|b` expanded, parameters as `{}`."""
+    routes = set()
+    for method, path in _ROUTE.findall(text):
+        head, _, last = path.rpartition("/")
+        for option in last.split("|"):
+            routes.add((method, _route_key(f"{head}/{option}")))
+    return routes
+
+
+def route_problems(text: str, served: set[tuple[str, str]]) -> list[str]:
+    """Return the routes a page names that the app does not serve."""
+    return [
+        f"{method} {path} is not a route of the service"
+        for method, path in sorted(mentioned_routes(text))
+        if (method, path) not in served
+    ]
+
+
+def served_routes(openapi: dict[str, object]) -> set[tuple[str, str]]:
+    """Return the (method, path) pairs of an OpenAPI document, parameters as `{}`."""
+    served = set()
+    paths = openapi.get("paths", {})
+    assert isinstance(paths, dict)
+    for path, operations in paths.items():
+        for method in operations:
+            served.add((method.upper(), _route_key(path)))
+    return served

@@ -24,6 +24,8 @@ from tests.docs.checks import (
     module_problems,
     path_problems,
     read_page,
+    route_problems,
+    served_routes,
 )
 
 DOCS = ("docs/integrator-guide.md", "docs/architecture.md")
@@ -78,6 +80,30 @@ def test_every_module_name_exists(page: Page) -> None:
 def test_every_relative_link_resolves(page: Page) -> None:
     problems = link_problems(page)
     assert not problems, "\n".join(problems)
+
+
+def test_every_http_route_named_exists(tmp_path: Path) -> None:
+    from kbservice.api.app import create_app
+    from kbservice.settings import Settings
+
+    app = create_app(Settings(data_dir=tmp_path / "data"))  # not started: nothing is loaded
+    try:
+        served = served_routes(app.openapi())
+    finally:
+        app.state.service.close()
+    assert ("POST", "/api/sessions") in served
+    for doc in DOCS:
+        problems = route_problems((REPO / doc).read_text(encoding="utf-8"), served)
+        assert not problems, f"{doc}: " + "\n".join(problems)
+
+
+def test_route_checker_expands_alternatives_and_finds_missing_routes() -> None:
+    served = {("POST", "/api/tasks/{}/started"), ("POST", "/api/tasks/{}/completed")}
+    text = "`POST /api/tasks/{id}/started|completed|abandoned`, `GET /api/nowhere`."
+    assert route_problems(text, served) == [
+        "GET /api/nowhere is not a route of the service",
+        "POST /api/tasks/{}/abandoned is not a route of the service",
+    ]
 
 
 # --- the checkers find what they are meant to find ------------------------------------------
