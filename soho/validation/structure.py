@@ -52,6 +52,7 @@ def structural_violations(view: GraphView, locate: Locator) -> Iterator[Violatio
             path=DUL.hasConstituent,
         )
 
+    yield from _precedence_cycles(view, violation)
     for norm in view.instances(SOHO.PrecedenceConstraint):
         parents = view.index.subjects(DUL.isDescribedBy, norm) + view.objects(norm, DUL.describes)
         if not parents:
@@ -121,6 +122,36 @@ _DECLARATIONS = frozenset(
 }
 _RDF_TYPE = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type"
 _SUBCLASS = "http://www.w3.org/2000/01/rdf-schema#subClassOf"
+
+
+def _precedence_cycles(view: GraphView, violation: _Make) -> Iterator[Violation]:
+    """Yield an error per complex task whose own precedence norms order its parts in a cycle
+    (no execution can satisfy them; the compiler would refuse the goal)."""
+    graphs: dict[str, nx.DiGraph] = {}
+    for norm in view.instances(SOHO.PrecedenceConstraint):
+        first = view.object(norm, SOHO.isFirstTask)
+        second = view.object(norm, SOHO.isSecondTask)
+        if first is None or second is None or first == second:
+            continue  # reported by the PrecedenceTasks shape
+        parents = view.index.subjects(DUL.isDescribedBy, norm) + view.objects(norm, DUL.describes)
+        for parent in parents:
+            if {first, second} <= set(constituents(view, parent)):
+                graphs.setdefault(parent, nx.DiGraph()).add_edge(first, second, norm=norm)
+    for parent, graph in sorted(graphs.items()):
+        if nx.is_directed_acyclic_graph(graph):
+            continue
+        edges = nx.find_cycle(graph, source=sorted(graph.nodes))
+        norms = [graph.edges[u, v]["norm"] for u, v in edges]
+        path = " → ".join([local_name(u) for u, _ in edges] + [local_name(edges[0][0])])
+        yield violation(
+            Severity.ERROR,
+            "PrecedenceAcyclic/Cycle",
+            norms[-1],
+            f"the precedence norms of {local_name(parent)} form a cycle: {path} (norms "
+            f"{', '.join(local_name(n) for n in norms)})",
+            f"remove or reverse one of {', '.join(local_name(n) for n in norms)}",
+            path=SOHO.isFirstTask,
+        )
 
 
 def _performers(view: GraphView, violation: _Make) -> Iterator[Violation]:

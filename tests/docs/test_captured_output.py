@@ -89,7 +89,7 @@ def test_inspect_of_the_case_study_is_as_shown(
         ("soho validate malformed.owl", 2),
         ("soho validate typo_term.owl", 1),
         ("soho validate missing_capability.owl", 1),
-        ("soho validate precedence_cycle.owl", 0),
+        ("soho validate precedence_cycle.owl", 1),
         ("soho compile precedence_cycle.owl --goal 0218 --worker Anna -o cyc.json", 2),
         ("soho validate two_levels.owl", 2),
         ("soho validate missing_import.owl", 0),
