@@ -147,7 +147,10 @@ class Layout:
                             Severity.INFO,
                             DiagnosticCode.ALTERNATIVE_DROPPED,
                             f"alternative {short(child)} of {short(iri)} is left out: "
-                            + ", ".join(f"{short(f)} has no capable agent" for f in blocked),
+                            + ", ".join(
+                                f"neither this worker nor the cobot can perform {short(f)}"
+                                for f in blocked
+                            ),
                             (child, iri, *blocked),
                             hint="this worker lacks the capability or expertise level it needs",
                         )

@@ -213,7 +213,8 @@ def _worker(knowledge: soho.CellKnowledge, key: str) -> soho.WorkerProfile:
     except KeyError:
         pass
     for agent in knowledge.agents:  # a label ("Anna") names a worker too
-        if agent.kind is soho.AgentKind.HUMAN and key in (agent.name, agent.iri, short(agent.iri)):
+        names = (agent.name, agent.iri, short(agent.iri))
+        if agent.kind is soho.AgentKind.HUMAN and key.casefold() in map(str.casefold, names):
             for profile in knowledge.workers:
                 if profile.iri == agent.iri:
                     return profile

@@ -110,7 +110,8 @@ def run_validate(args: argparse.Namespace) -> int:
             if violation.hint:
                 print(f"  fix: {violation.hint}", file=sys.stderr)
         files = ", ".join(str(f) for f in args.files)
-        errors, warnings = len(report.errors), len(report.warnings)
+        loading = sum(d.severity.value == "warning" for d in knowledge.diagnostics)
+        errors, warnings = len(report.errors), len(report.warnings) + loading
         verdict = "valid" if report.conforms else "NOT valid"
         print(
             f"{files}: {verdict} ({errors} violation(s), {warnings} warning(s); reasoner "
