@@ -78,11 +78,28 @@ def load_and_reason(args: argparse.Namespace) -> Any:
     return kb
 
 
+def robot_problem(knowledge: Any) -> str | None:
+    """Return why the simulated robot (PyBullet) cannot run this cell, or None if it can (or
+    the cell has no robot)."""
+    from kbservice.robotics.layout import LayoutMappingError, robot_catalog
+    from robot.errors import LayoutError
+    from soho import AgentKind
+
+    if not any(a.kind is AgentKind.ROBOT for a in knowledge.agents):
+        return None
+    try:
+        robot_catalog(knowledge)
+    except (LayoutMappingError, LayoutError) as error:
+        return str(error)
+    return None
+
+
 def run_validate(args: argparse.Namespace) -> int:
     """Validate the files; print violations with file, line, rule and fix."""
     kb = load_and_reason(args)
     report = kb.validate()
     knowledge = kb.knowledge()
+    robot = robot_problem(knowledge)
     if args.json:
         print(
             json.dumps(
@@ -91,6 +108,7 @@ def run_validate(args: argparse.Namespace) -> int:
                     "violations": [_violation_json(v) for v in report.violations],
                     "diagnostics": [_diagnostic_json(d) for d in knowledge.diagnostics],
                     "reasoner": _reasoner_json(knowledge.reasoner),
+                    "robot_simulation": {"possible": robot is None, "problem": robot},
                 },
                 indent=2,
                 ensure_ascii=False,
@@ -110,8 +128,19 @@ def run_validate(args: argparse.Namespace) -> int:
             if violation.hint:
                 print(f"  fix: {violation.hint}", file=sys.stderr)
         files = ", ".join(str(f) for f in args.files)
+        if robot is not None:
+            print(
+                f"warning: the simulated robot (PyBullet) cannot run this cell: {robot}",
+                file=sys.stderr,
+            )
+            print(
+                "  hint: add the geometry named, or serve with SOHO_ROBOT=standin (durations "
+                "sampled within the plan's bounds) until the cell is complete",
+                file=sys.stderr,
+            )
         loading = sum(d.severity.value == "warning" for d in knowledge.diagnostics)
-        errors, warnings = len(report.errors), len(report.warnings) + loading
+        warnings = len(report.warnings) + loading + (robot is not None)
+        errors = len(report.errors)
         verdict = "valid" if report.conforms else "NOT valid"
         print(
             f"{files}: {verdict} ({errors} violation(s), {warnings} warning(s); reasoner "

@@ -42,6 +42,21 @@ def test_validate_with_violations_exits_1_and_names_file_line_rule_fix(
 
 
 @pytest.mark.needs_java
+def test_validate_warns_when_the_simulated_robot_cannot_run_the_cell(cache: Path) -> None:
+    hostile = DATA.parent / "hostile" / "norm_across_parents.ttl"  # a robot, no approach offset
+    result = run_soho("validate", "--json", hostile, cache_dir=cache)
+    robot = json.loads(result.stdout)["robot_simulation"]
+    assert robot["possible"] is False and "approach offset" in robot["problem"]
+    text = run_soho("validate", hostile, cache_dir=cache)
+    assert "warning: the simulated robot (PyBullet) cannot run this cell" in text.stderr
+    assert "SOHO_ROBOT=standin" in text.stderr
+    case_study = run_soho(
+        "validate", "--json", DATA.parents[2] / "ontologies" / "lus_cell.owl", cache_dir=cache
+    )
+    assert json.loads(case_study.stdout)["robot_simulation"] == {"possible": True, "problem": None}
+
+
+@pytest.mark.needs_java
 def test_validate_json_report(tmp_path: Path, cache: Path) -> None:
     result = run_soho("validate", "--json", DATA / "mini_cell.ttl", cache_dir=cache)
     report = json.loads(result.stdout)
