@@ -44,6 +44,7 @@ from kbservice.cli.simulate import (
     find_worker,
     simulate_shift,
 )
+from kbservice.robotics.wiring import StationShift
 
 
 def quartiles(values: list[float]) -> tuple[float, float, float]:
@@ -69,6 +70,13 @@ def main() -> int:
     parser.add_argument("--time-limit", type=float, default=10.0, help="first plan, s")
     parser.add_argument("--replan-time-limit", type=float, default=2.0, help="per repair, s")
     parser.add_argument("--json", type=Path, help="also write every shift's report here")
+    parser.add_argument(
+        "--robot",
+        choices=("standin", "station"),
+        default="standin",
+        help="standin: robot durations sampled within the plan's bounds (fast); station: the "
+        "simulated UR10e (PyBullet, speed-and-separation monitoring) measures them",
+    )
     args = parser.parse_args()
 
     kb = soho.load([args.ontology])
@@ -77,7 +85,8 @@ def main() -> int:
     goals = batch(knowledge, args.pallets)
     kinds = ", ".join(dict.fromkeys(g.rsplit("#", 1)[-1] for g in goals))
     print(
-        f"# {args.pallets} pallets ({kinds} in turn) in batches of {args.batch or args.pallets}, "
+        f"# robot: {args.robot}; "
+        f"{args.pallets} pallets ({kinds} in turn) in batches of {args.batch or args.pallets}, "
         f"{args.seeds} seeds, each plan ≤ {args.time_limit:g} s, repairs ≤ "
         f"{args.replan_time_limit:g} s; Python {platform.python_version()}, "
         f"{platform.machine()}"
@@ -92,17 +101,23 @@ def main() -> int:
             label = "generic" if generic else "personalized"
             shifts = []
             for seed in range(args.seeds):
-                report = simulate_shift(
-                    kb,
-                    profile.iri,
-                    goals,
-                    seed=seed,
-                    batch_size=args.batch,
-                    generic=generic,
-                    time_limit_s=args.time_limit,
-                    replan_time_limit_s=args.replan_time_limit,
-                    plans=plans,
-                )
+                station = StationShift(knowledge) if args.robot == "station" else None
+                try:
+                    report = simulate_shift(
+                        kb,
+                        profile.iri,
+                        goals,
+                        seed=seed,
+                        batch_size=args.batch,
+                        generic=generic,
+                        time_limit_s=args.time_limit,
+                        replan_time_limit_s=args.replan_time_limit,
+                        plans=plans,
+                        station=station,
+                    )
+                finally:
+                    if station is not None:
+                        station.close()
                 shifts.append(report)
                 if seed == 0:
                     print(
@@ -143,6 +158,20 @@ def main() -> int:
             "n/a (no repairs either way)" if repairs[1] == 0 else f"{repairs[0] / repairs[1]:.2f}"
         )
         print(f"| {name} | {cycle[0] / cycle[1]:.3f} | {fewer} |")
+    if args.robot == "station":
+        print()
+        print("| worker | profile | robot busy s | safety stops | min separation m |")
+        print("|---|---|---:|---:|---:|")
+        for name, by_profile in rows:
+            for generic in (False, True):
+                shifts = by_profile[generic]
+                busy = [sum(u.busy_s for u in s.usage if u.kind.value == "robot") for s in shifts]
+                stops = [float(s.safety_stops or 0) for s in shifts]
+                seen = [s.min_separation_m for s in shifts if s.min_separation_m is not None]
+                print(
+                    f"| {name} | {'generic' if generic else 'personalized'} | {cell(busy)} "
+                    f"| {cell(stops, 0)} | {min(seen, default=float('nan')):.3f} |"
+                )
     print()
     print("| worker | profile | repairs by trigger (all seeds) |")
     print("|---|---|---|")
