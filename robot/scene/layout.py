@@ -156,6 +156,9 @@ class Workpiece:
     `grasp_offset` is the gripper's tool point relative to the centre of the surface the piece rests
     on. `screw_point` (the nut) and `bracket_point` (the locking bracket, optional) are relative to
     the pallet position's pose, in its frame; `bracket_push` is the push stroke (metres).
+    `rest_offset` (optional) is the centre of the pallet's rest, where an unmounted piece lies
+    (its bottom face) until it is released, relative to the position's pose in its frame: with a
+    rest, unmounting frees the seat for the next piece; without one the piece stays on its seat.
     """
 
     name: str
@@ -165,6 +168,7 @@ class Workpiece:
     screw_point: Vector3
     bracket_point: Vector3 | None = None
     bracket_push: Vector3 | None = None
+    rest_offset: Vector3 | None = None
     iri: str = ""
 
 

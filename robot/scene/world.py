@@ -8,6 +8,7 @@ planning worker process builds its own padded one from the same data.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
@@ -20,7 +21,7 @@ from numpy.typing import NDArray
 from robot.errors import LayoutError
 from robot.scene.avatar import AvatarBody, AvatarPose
 from robot.scene.collision import ALLOWED_SELF_COLLISIONS, Contact
-from robot.scene.layout import Container, Position, StationLayout
+from robot.scene.layout import Container, Position, StationLayout, Workpiece
 from robot.scene.robot_model import RobotModel
 from robot.scene.simulation import Simulation
 from robot.scene.urdf import ARM_JOINTS, FINGER_JOINTS, LINK_NAMES, TRACK_JOINT, robot_urdf
@@ -45,31 +46,37 @@ class HeldPiece:
 
 @dataclass(frozen=True, slots=True)
 class SceneState:
-    """What the world looks like apart from the robot's joints: pieces, gripper, held piece."""
+    """What the world looks like apart from the robot's joints: pieces, gripper, held piece.
+
+    `pieces` are the pieces on their seats (a pallet) or in a box; `resting` the unmounted pieces
+    waiting on their pallet's rest (pallet types with one, `Workpiece.rest_offset`).
+    """
 
     pieces: tuple[tuple[str, str], ...] = ()  # (location name, workpiece name)
     held: HeldPiece | None = None
     gripper_opening: float = 0.0  # metres between the fingers
+    resting: tuple[tuple[str, str], ...] = ()  # (position name, workpiece name) on the rest
 
-    def piece_at(self, location: str) -> str | None:
-        """Return the workpiece at `location` (a location name), if any."""
-        for where, piece in self.pieces:
+    def piece_at(self, location: str, *, rest: bool = False) -> str | None:
+        """Return the workpiece at `location` (a location name), or on its rest, if any."""
+        for where, piece in self.resting if rest else self.pieces:
             if where == location:
                 return piece
         return None
 
-    def with_piece(self, location: str, workpiece: str | None) -> SceneState:
-        """Return this state with `workpiece` at `location` (None removes what is there)."""
-        pieces = tuple(p for p in self.pieces if p[0] != location)
+    def with_piece(self, location: str, workpiece: str | None, *, rest: bool = False) -> SceneState:
+        """Return this state with `workpiece` at `location` or on its rest (None removes it)."""
+        current = self.resting if rest else self.pieces
+        pieces = tuple(p for p in current if p[0] != location)
         if workpiece is not None:
             pieces = (*pieces, (location, workpiece))
-        return SceneState(
-            pieces=tuple(sorted(pieces)), held=self.held, gripper_opening=self.gripper_opening
-        )
+        if rest:
+            return dataclasses.replace(self, resting=tuple(sorted(pieces)))
+        return dataclasses.replace(self, pieces=tuple(sorted(pieces)))
 
     def holding(self, held: HeldPiece | None, *, opening: float) -> SceneState:
         """Return this state with `held` in a gripper opened to `opening` metres."""
-        return SceneState(pieces=self.pieces, held=held, gripper_opening=opening)
+        return dataclasses.replace(self, held=held, gripper_opening=opening)
 
 
 @dataclass(frozen=True, slots=True)
@@ -86,6 +93,7 @@ class WorldSpec:
 class _Bodies:
     fixed: dict[str, int] = field(default_factory=dict)  # obstacles, pallets, boxes by name
     pieces: dict[str, int] = field(default_factory=dict)  # piece bodies by location name
+    resting: dict[str, int] = field(default_factory=dict)  # pieces on a rest, by position name
     held: int | None = None
 
 
@@ -204,17 +212,19 @@ class CellWorld:
 
     def apply(self, state: SceneState) -> None:
         """Bring pieces, the held piece and the gripper to `state`."""
-        current = dict(self.state.pieces)
-        wanted = dict(state.pieces)
-        for location in set(current) | set(wanted):
-            if current.get(location) != wanted.get(location):
-                body = self._bodies.pieces.pop(location, None)
-                if body is not None:
-                    self.sim.remove_body(body)
-                if location in wanted:
-                    self._bodies.pieces[location] = self._add_resting_piece(
-                        location, wanted[location]
-                    )
+        for rest, bodies, current, wanted in (
+            (False, self._bodies.pieces, dict(self.state.pieces), dict(state.pieces)),
+            (True, self._bodies.resting, dict(self.state.resting), dict(state.resting)),
+        ):
+            for location in set(current) | set(wanted):
+                if current.get(location) != wanted.get(location):
+                    body = bodies.pop(location, None)
+                    if body is not None:
+                        self.sim.remove_body(body)
+                    if location in wanted:
+                        bodies[location] = self._add_resting_piece(
+                            location, wanted[location], rest=rest
+                        )
         if state.held != self.state.held:
             if self._bodies.held is not None:
                 # PyBullet reuses body ids and keeps filter pairs of removed bodies: switch the
@@ -234,9 +244,9 @@ class CellWorld:
         if self.avatar is not None:
             self.avatar.set_pose(pose)
 
-    def piece_body(self, location: str) -> int | None:
-        """Return the body of the piece resting at `location`, if any."""
-        return self._bodies.pieces.get(location)
+    def piece_body(self, location: str, *, rest: bool = False) -> int | None:
+        """Return the body of the piece at `location` (or on its rest), if any."""
+        return (self._bodies.resting if rest else self._bodies.pieces).get(location)
 
     def support_body(self, location: str) -> int:
         """Return the body (pallet or box) at `location`."""
@@ -366,10 +376,18 @@ class CellWorld:
                 else (0.2, 0.6, 0.3, 1.0),
             )
 
-    def _add_resting_piece(self, location: str, workpiece: str) -> int:
+    def _add_resting_piece(self, location: str, workpiece: str, *, rest: bool = False) -> int:
         place = self.layout.place(location)
         piece = self.layout.workpiece(workpiece)
-        centre = resting_piece_pose(place, piece.shape.size.z)
+        if rest:
+            if not isinstance(place, Position) or piece.rest_offset is None:
+                raise LayoutError(
+                    f"a {piece.name} cannot lie on a rest at {place.name}: only pallet positions "
+                    "of types with a rest_offset have one"
+                )
+            centre = rest_piece_pose(place, piece)
+        else:
+            centre = resting_piece_pose(place, piece.shape.size.z)
         return self.sim.add_boxes(
             [((0.0, 0.0, 0.0), piece.shape.size.as_tuple())],
             position=centre,
@@ -416,6 +434,9 @@ class CellWorld:
         for location, piece in self._bodies.pieces.items():
             if piece == body:
                 return f"piece@{location}"
+        for location, piece in self._bodies.resting.items():
+            if piece == body:
+                return f"piece@{location}:rest"
         if self.avatar is not None and body == self.avatar.body:
             return "worker"
         return f"body {body}"
@@ -425,6 +446,13 @@ def resting_piece_pose(place: Position | Container, height: float) -> tuple[floa
     """Return the centre (m) of a piece of `height` resting at `place`'s support surface."""
     p = place.pose.position
     return (p.x, p.y, place.support_height + height / 2)
+
+
+def rest_piece_pose(position: Position, piece: Workpiece) -> tuple[float, float, float]:
+    """Return the centre (m) of `piece` lying on the rest of its pallet at `position`."""
+    assert piece.rest_offset is not None
+    surface = position.pose.transform_point(piece.rest_offset)
+    return (surface.x, surface.y, surface.z + piece.shape.size.z / 2)
 
 
 def _container_boxes(

@@ -17,6 +17,7 @@ import numpy as np
 import pybullet as pb
 from numpy.typing import NDArray
 
+from robot.errors import LayoutError
 from robot.execution.control import ControlLoop
 from robot.motion.backend import InProcessPlanner, PlannerBackend
 from robot.motion.worker import PlanningWorker
@@ -85,6 +86,7 @@ class RobotExecutor:
         planner: PlannerBackend | None = None,
         mode: SimulationMode = SimulationMode.DIRECT,
         pieces: Iterable[tuple[str, str]] = (),
+        resting: Iterable[tuple[str, str]] = (),
         tight: Iterable[str] = (),
         tools: frozenset[Tool] = frozenset({Tool.GRIPPER, Tool.SCREWDRIVER}),
         worker: AvatarPose | None = None,
@@ -118,6 +120,10 @@ class RobotExecutor:
         scene = SceneState()
         for location, workpiece in pieces:
             scene = scene.with_piece(layout.place(location).name, layout.workpiece(workpiece).name)
+        for location, workpiece in resting:
+            scene = scene.with_piece(
+                layout.position(location).name, layout.workpiece(workpiece).name, rest=True
+            )
         if held is not None:
             grasp, opening = self._nominal_grasp(held)
             scene = scene.holding(grasp, opening=opening)
@@ -160,6 +166,7 @@ class RobotExecutor:
             held=self.world.state.held.workpiece if self.world.state.held else None,
             tight=frozenset(self._tight),
             tools=self._tools,
+            resting=dict(self.world.state.resting),
         )
 
     @property
@@ -167,11 +174,41 @@ class RobotExecutor:
         """Return the robot's (7,) joint vector."""
         return self.world.configuration
 
-    def set_piece(self, location: str, workpiece: str | None) -> None:
-        """Tell the executor a piece was put at (or taken from) `location` by someone else."""
+    def set_piece(self, location: str, workpiece: str | None, *, rest: bool = False) -> None:
+        """Tell the executor a piece was put at (or taken from) `location` by someone else.
+
+        `rest`: on (or from) the rest of the pallet at `location` rather than its seat.
+        """
         name = self.layout.place(location).name
         piece = self.layout.workpiece(workpiece).name if workpiece is not None else None
-        self._apply(self.world.state.with_piece(name, piece))
+        if rest and piece is not None:
+            if self.layout.workpiece(piece).rest_offset is None:
+                raise LayoutError(f"a {piece} pallet has no rest to put the piece on at {name}")
+            self.layout.position(name)
+        self._apply(self.world.state.with_piece(name, piece, rest=rest))
+
+    def piece_unmounted(self, location: str) -> None:
+        """Tell the executor someone else unmounted the piece at `location`.
+
+        A pallet type with a rest has the piece on its rest afterwards, freeing the seat; without
+        one the piece stays (loose) on its seat, as after the robot's own unmount.
+        """
+        name = self.layout.place(location).name
+        piece = self.world.state.piece_at(name)
+        if piece is None or self.layout.workpiece(piece).rest_offset is None:
+            return
+        if self.world.state.piece_at(name, rest=True) is not None:
+            return  # the rest is taken (an inconsistent report): leave the piece where it is
+        self._apply(self.world.state.with_piece(name, None).with_piece(name, piece, rest=True))
+
+    def piece_released(self, location: str) -> None:
+        """Tell the executor someone else took the finished piece at `location` away.
+
+        It comes from the pallet's rest when a piece waits there, else from the seat.
+        """
+        name = self.layout.place(location).name
+        rest = self.world.state.piece_at(name, rest=True) is not None
+        self._apply(self.world.state.with_piece(name, None, rest=rest))
 
     def set_tight(self, location: str, tight: bool) -> None:
         """Tell the executor the nut at `location` was tightened or loosened by someone else."""
@@ -327,19 +364,19 @@ class RobotExecutor:
         piece = layout.workpiece(step.workpiece)
         allow: Pairs = []
         if step.purpose is Purpose.GRASP:
-            if self.world.state.piece_at(place.name) != piece.name:
+            if not step.rest and self.world.state.piece_at(place.name) != piece.name:
                 # The picking box supplies raw pieces of any type (preconditions allowed only
                 # that case).
                 self._apply(self.world.state.with_piece(place.name, piece.name))
-            targets = grasp_targets(layout, place.name, piece, self.model.gripper)
-            body = self.world.piece_body(place.name)
+            targets = grasp_targets(layout, place.name, piece, self.model.gripper, rest=step.rest)
+            body = self.world.piece_body(place.name, rest=step.rest)
             if body is not None:
                 allow = self.world.gripper_pairs(body)
             approach = approach_vector(place)
         elif step.purpose is Purpose.PLACE:
             held = self.world.state.held
             assert held is not None  # checked by the preconditions
-            targets = place_targets(layout, place.name, piece, held)
+            targets = place_targets(layout, place.name, piece, held, rest=step.rest)
             if self.world.held_body is not None:
                 allow = [(self.world.held_body, -1, self.world.support_body(place.name), -1)]
             approach = approach_vector(place)
@@ -419,7 +456,7 @@ class RobotExecutor:
         place = self.layout.place(step.location)
         if self.world.held_body is not None:
             allow.append((self.world.held_body, -1, self.world.support_body(place.name), -1))
-        body = self.world.piece_body(place.name)
+        body = self.world.piece_body(place.name, rest=step.rest)
         if body is not None:
             allow.extend(self.world.gripper_pairs(body))
         if purpose is Purpose.NUT:
@@ -465,7 +502,7 @@ class RobotExecutor:
         piece = self.layout.workpiece(step.workpiece)
         opening = self.world.state.gripper_opening
         speed = 2 * self.model.gripper.finger_speed  # the jaw closes with both fingers
-        body = self.world.piece_body(place.name)
+        body = self.world.piece_body(place.name, rest=step.rest)
         if body is None:
             self._motion.dwell(name, opening / speed, telemetry)
             self._apply(self.world.state.holding(None, opening=0.0))
@@ -494,7 +531,8 @@ class RobotExecutor:
                 f"{across * 1000:.0f} mm wide for a {opening * 1000:.0f} mm opening)",
             )
         held = held_piece_for(tcp, piece_pose, piece.name)
-        self._apply(self.world.state.with_piece(place.name, None).holding(held, opening=across))
+        state = self.world.state.with_piece(place.name, None, rest=step.rest)
+        self._apply(state.holding(held, opening=across))
 
     def _release(self, step: Release, telemetry: Telemetry) -> None:
         name = describe(step)
@@ -512,7 +550,9 @@ class RobotExecutor:
         )
         boxes = {c.name for c in self.layout.containers}
         state = self.world.state.holding(None, opening=opening)
-        if place.name not in boxes:
+        if step.rest:
+            state = state.with_piece(place.name, piece.name, rest=True)
+        elif place.name not in boxes:
             state = state.with_piece(place.name, piece.name)
         self._apply(state)
 

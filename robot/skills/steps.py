@@ -44,11 +44,15 @@ class Stroke(StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class Reach:
-    """Planned move to the approach pose of `location` for `purpose`, then straight in."""
+    """Planned move to the approach pose of `location` for `purpose`, then straight in.
+
+    `rest`: a grasp or place on the rest of the pallet at `location`, not on its seat.
+    """
 
     purpose: Purpose
     location: str
     workpiece: str
+    rest: bool = False
 
     @property
     def tool(self) -> Tool:
@@ -62,6 +66,7 @@ class Retreat:
 
     location: str
     purpose: Purpose
+    rest: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,17 +80,19 @@ class Push:
 
 @dataclass(frozen=True, slots=True)
 class Grasp:
-    """Close the gripper on the piece at `location` and hold it."""
+    """Close the gripper on the piece at `location` (on its rest if `rest`) and hold it."""
 
     location: str
     workpiece: str
+    rest: bool = False
 
 
 @dataclass(frozen=True, slots=True)
 class Release:
-    """Open the gripper: the held piece stays at `location`."""
+    """Open the gripper: the held piece stays at `location` (on its rest if `rest`)."""
 
     location: str
+    rest: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,11 +116,12 @@ Step = Reach | Retreat | Push | Grasp | Hold | Release | Fasten
 
 def describe(step: Step) -> str:
     """Return a readable name of a step (used in progress events and results)."""
+    where = _where(getattr(step, "location", ""), rest=getattr(step, "rest", False))
     match step:
-        case Reach(purpose=purpose, location=location):
-            return f"reach {purpose.value} at {location}"
-        case Retreat(location=location):
-            return f"retreat from {location}"
+        case Reach(purpose=purpose):
+            return f"reach {purpose.value} at {where}"
+        case Retreat():
+            return f"retreat from {where}"
         case Push(location=location, stroke=stroke):
             return {
                 Stroke.BRACKET: f"push the bracket at {location}",
@@ -121,24 +129,33 @@ def describe(step: Step) -> str:
                 Stroke.LIFT: f"lift the piece off its seat at {location}",
                 Stroke.LOWER: f"set the piece down loose at {location}",
             }[stroke]
-        case Grasp(location=location):
-            return f"close gripper on the piece at {location}"
-        case Release(location=location):
-            return f"open gripper at {location}"
+        case Grasp():
+            return f"close gripper on the piece at {where}"
+        case Release():
+            return f"open gripper at {where}"
         case Hold(location=location):
             return f"hold the piece at {location}"
         case Fasten(location=location, tighten=tighten):
             return f"{'tighten' if tighten else 'loosen'} the nut at {location} (tool on)"
 
 
+def _where(location: str, *, rest: bool) -> str:
+    return f"the rest of {location}" if rest else location
+
+
 @dataclass(frozen=True, slots=True)
 class SymbolicState:
-    """What the preconditions look at: pieces per location, the held piece, tight nuts, tools."""
+    """What the preconditions look at: pieces per location, the held piece, tight nuts, tools.
+
+    `pieces` are on their seats (or in a box), `resting` on their pallet's rest, so a pallet with
+    a rest can hold a new piece on its seat while the unmounted one waits to be released.
+    """
 
     pieces: dict[str, str] = field(default_factory=dict)  # location name → workpiece
     held: str | None = None
     tight: frozenset[str] = frozenset()
     tools: frozenset[Tool] = frozenset({Tool.GRIPPER, Tool.SCREWDRIVER})
+    resting: dict[str, str] = field(default_factory=dict)  # position name → workpiece on its rest
 
 
 class PreconditionFailed(Exception):  # noqa: N818 (a result reason, raised only inside this module)
@@ -166,12 +183,14 @@ def decompose(task: RobotTask, layout: StationLayout, state: SymbolicState) -> t
     if kind is TaskKind.PICK:
         return _transfer(picking, pallet, piece)
     if kind is TaskKind.RELEASE:
-        return _transfer(pallet, placing, piece)
+        # From the rest when the unmounted piece waits there, else from the seat.
+        return _transfer(pallet, placing, piece, from_rest=pallet in state.resting)
     if kind is TaskKind.SCREW:
         return _fasten(pallet, piece, tighten=True)
     if kind is TaskKind.UNSCREW:
         return _fasten(pallet, piece, tighten=False)
     has_bracket = layout.workpiece(piece).bracket_point is not None
+    has_rest = layout.workpiece(piece).rest_offset is not None
     if kind is TaskKind.MOUNT:
         steps: tuple[Step, ...] = ()
         if pallet not in state.pieces:
@@ -179,6 +198,10 @@ def decompose(task: RobotTask, layout: StationLayout, state: SymbolicState) -> t
         return steps + (_push(pallet, piece) if has_bracket else _press(pallet, piece))
     if kind is TaskKind.UNMOUNT:
         steps = _fasten(pallet, piece, tighten=False) if pallet in state.tight else ()
+        if has_rest:
+            # Free the piece, then lay it on the rest: the seat is free for the next piece.
+            steps += _push(pallet, piece) if has_bracket else ()
+            return steps + _transfer(pallet, pallet, piece, to_rest=True)
         return steps + (_push(pallet, piece) if has_bracket else _unseat(pallet, piece))
     if kind is TaskKind.STABILIZE:
         return (
@@ -196,6 +219,7 @@ def check_preconditions(
 ) -> SymbolicState:
     """Dry-run `steps` from `state`; return the end state or raise `PreconditionFailed`."""
     pieces = dict(state.pieces)
+    resting = dict(state.resting)
     held = state.held
     tight = set(state.tight)
     supply = layout.container(ContainerRole.PICKING).name
@@ -203,23 +227,32 @@ def check_preconditions(
     for step in steps:
         name = describe(step)
         match step:
-            case Reach(purpose=Purpose.GRASP, location=location, workpiece=workpiece):
+            case Reach(purpose=Purpose.GRASP, location=location, workpiece=workpiece, rest=rest):
                 _need_tool(Tool.GRIPPER, state, name)
                 if held is not None:
                     raise PreconditionFailed(f"{name}: the gripper already holds a {held}")
-                present = pieces.get(location)
-                if location == supply:
+                spot = resting if rest else pieces
+                present = spot.get(location)
+                if location == supply and not rest:
                     pieces[location] = present = workpiece  # the picking box supplies any type
+                where = _where(location, rest=rest)
                 if present is None:
-                    raise PreconditionFailed(f"{name}: there is no piece at {location}")
+                    raise PreconditionFailed(f"{name}: there is no piece at {where}")
                 if present != workpiece:
                     raise PreconditionFailed(
-                        f"{name}: the piece at {location} is a {present}, not a {workpiece}"
+                        f"{name}: the piece at {where} is a {present}, not a {workpiece}"
                     )
-            case Reach(purpose=Purpose.PLACE, location=location):
+            case Reach(purpose=Purpose.PLACE, location=location, workpiece=workpiece, rest=rest):
                 if held is None:
                     raise PreconditionFailed(f"{name}: the gripper holds nothing to place")
-                if location not in sinks and location in pieces:
+                if rest:
+                    if layout.workpiece(workpiece).rest_offset is None:
+                        raise PreconditionFailed(f"{name}: a {workpiece} pallet has no rest")
+                    if location in resting:
+                        raise PreconditionFailed(
+                            f"{name}: the rest of {location} already holds a {resting[location]}"
+                        )
+                elif location not in sinks and location in pieces:
                     raise PreconditionFailed(
                         f"{name}: {location} is occupied by a {pieces[location]}"
                     )
@@ -241,33 +274,39 @@ def check_preconditions(
                     raise PreconditionFailed(f"{name}: the gripper must be empty to push")
                 if location not in pieces:
                     raise PreconditionFailed(f"{name}: no piece on the pallet at {location}")
-            case Grasp(location=location, workpiece=workpiece):
-                held = pieces.pop(location, None) or workpiece
-            case Release(location=location):
+            case Grasp(location=location, workpiece=workpiece, rest=rest):
+                held = (resting if rest else pieces).pop(location, None) or workpiece
+            case Release(location=location, rest=rest):
                 if held is None:
                     raise PreconditionFailed(f"{name}: nothing to release")
-                if location not in sinks:
+                if rest:
+                    resting[location] = held
+                elif location not in sinks:
                     pieces[location] = held
                 held = None
             case Retreat() | Hold():
                 pass
-    return SymbolicState(pieces=pieces, held=held, tight=frozenset(tight), tools=state.tools)
-
-
-def _transfer(start: str, end: str, piece: str) -> tuple[Step, ...]:
-    return (
-        Reach(Purpose.GRASP, start, piece),
-        Grasp(start, piece),
-        Retreat(start, Purpose.GRASP),
-        *_place(end, piece),
+    return SymbolicState(
+        pieces=pieces, held=held, tight=frozenset(tight), tools=state.tools, resting=resting
     )
 
 
-def _place(location: str, piece: str) -> tuple[Step, ...]:
+def _transfer(
+    start: str, end: str, piece: str, *, from_rest: bool = False, to_rest: bool = False
+) -> tuple[Step, ...]:
     return (
-        Reach(Purpose.PLACE, location, piece),
-        Release(location),
-        Retreat(location, Purpose.PLACE),
+        Reach(Purpose.GRASP, start, piece, rest=from_rest),
+        Grasp(start, piece, rest=from_rest),
+        Retreat(start, Purpose.GRASP, rest=from_rest),
+        *_place(end, piece, rest=to_rest),
+    )
+
+
+def _place(location: str, piece: str, *, rest: bool = False) -> tuple[Step, ...]:
+    return (
+        Reach(Purpose.PLACE, location, piece, rest=rest),
+        Release(location, rest=rest),
+        Retreat(location, Purpose.PLACE, rest=rest),
     )
 
 

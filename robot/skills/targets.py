@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from robot.errors import LayoutError
 from robot.scene.layout import Container, Position, StationLayout, Vector3, Workpiece
 from robot.scene.robot_model import GripperSpec
 from robot.scene.world import HeldPiece
@@ -37,12 +38,30 @@ def support_point(place: Position | Container) -> Vector3:
     return Vector3(p.x, p.y, place.support_height)
 
 
+def rest_point(position: Position, workpiece: Workpiece) -> Vector3:
+    """Return the centre (m) of the rest surface of `workpiece`'s pallet at `position`."""
+    if workpiece.rest_offset is None:
+        raise LayoutError(f"the {workpiece.name} pallet has no rest (Workpiece.rest_offset)")
+    return position.pose.transform_point(workpiece.rest_offset)
+
+
+def _surface(layout: StationLayout, location: str, workpiece: Workpiece, rest: bool) -> Vector3:
+    if rest:
+        return rest_point(layout.position(location), workpiece)
+    return support_point(layout.place(location))
+
+
 def grasp_targets(
-    layout: StationLayout, location: str, workpiece: Workpiece, gripper: GripperSpec
+    layout: StationLayout,
+    location: str,
+    workpiece: Workpiece,
+    gripper: GripperSpec,
+    *,
+    rest: bool = False,
 ) -> list[ToolTarget]:
-    """Return gripper poses that grasp `workpiece` resting at `location`, four yaws."""
+    """Return gripper poses that grasp `workpiece` resting at `location` (or its rest), 4 yaws."""
     place = layout.place(location)
-    surface = support_point(place)
+    surface = _surface(layout, location, workpiece, rest)
     offset = _rotate(workpiece.grasp_offset, place.pose.yaw)
     point = np.array([surface.x + offset.x, surface.y + offset.y, surface.z + offset.z])
     size = workpiece.shape.size
@@ -57,11 +76,19 @@ def grasp_targets(
 
 
 def place_targets(
-    layout: StationLayout, location: str, workpiece: Workpiece, held: HeldPiece
+    layout: StationLayout,
+    location: str,
+    workpiece: Workpiece,
+    held: HeldPiece,
+    *,
+    rest: bool = False,
 ) -> list[ToolTarget]:
-    """Return gripper poses that set the held piece down at `location` (both piece half-turns)."""
+    """Return gripper poses that set the held piece down at `location` or on its rest.
+
+    Both half-turns of the piece are offered.
+    """
     place = layout.place(location)
-    surface = support_point(place)
+    surface = _surface(layout, location, workpiece, rest)
     centre = np.array([surface.x, surface.y, surface.z + workpiece.shape.size.z / 2])
     piece_to_tcp = np.linalg.inv(held.transform())
     targets = []

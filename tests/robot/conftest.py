@@ -97,14 +97,20 @@ def case_study_layout() -> StationLayout:
 #: lus_cell.owl's variant: no locking bracket, and each pallet type's nut where the ontology puts
 #: it (its `nut_*` fixtures' offsets from the pallet base centre).
 KB_NUTS = {"0218": (0.15, 0.0, 0.15), "1121": (0.0, 0.15, 0.15), "1122": (-0.15, 0.10, 0.15)}
+#: The 1121 pallet's side rest (its `rest_1121` fixture), where the unmounted piece waits.
+KB_RESTS = {"1121": (0.0, -0.17, 0.12)}
 
 
 def knowledge_base_layout() -> StationLayout:
-    """Return the case study as lus_cell.owl describes it (no bracket, per-type nuts)."""
+    """Return the case study as lus_cell.owl describes it (no bracket, per-type nuts, rests)."""
     base = case_study_layout()
     pieces = tuple(
         dataclasses.replace(
-            w, screw_point=Vector3(*KB_NUTS[w.name]), bracket_point=None, bracket_push=None
+            w,
+            screw_point=Vector3(*KB_NUTS[w.name]),
+            bracket_point=None,
+            bracket_push=None,
+            rest_offset=Vector3(*KB_RESTS[w.name]) if w.name in KB_RESTS else None,
         )
         for w in base.workpieces
     )

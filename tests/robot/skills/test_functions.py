@@ -173,16 +173,17 @@ def test_without_a_bracket_mount_presses_the_piece_into_its_seat(
 def test_without_a_bracket_unmount_lifts_the_piece_off_its_seat(
     kb_layout: StationLayout, planning_worker: PlanningWorker, position: str
 ) -> None:
-    pieces = [(position, "1121")]
+    # 0218 has no side rest (1121 has: tests/robot/skills/test_rest.py)
+    pieces = [(position, "0218")]
     with RobotExecutor(
         kb_layout, planner=planning_worker, pieces=pieces, tight=[position]
     ) as executor:
         result = executor.execute(
-            RobotTask(f"unmount_{position}", TaskKind.UNMOUNT, "1121", location=position)
+            RobotTask(f"unmount_{position}", TaskKind.UNMOUNT, "0218", location=position)
         )
         _check_success(result, executor)
         names = [s.name for s in result.skills]
         assert names.index(f"loosen the nut at {position} (tool on)") < names.index(
             f"lift the piece off its seat at {position}"
         )
-        assert executor.scene.piece_at(position) == "1121"
+        assert executor.scene.piece_at(position) == "0218"
