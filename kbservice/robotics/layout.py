@@ -211,10 +211,33 @@ def _goal_pieces(knowledge: CellKnowledge) -> dict[str, set[str]]:
     return result
 
 
+def _pallet_fixtures(
+    knowledge: CellKnowledge, pallet: ProductionObject | None
+) -> tuple[list[ProductionObject], ProductionObject | None]:
+    """Return a pallet's nuts and its rest, told apart by what the functions work on.
+
+    A nut is a fixture some function targets (screwing, unscrewing); a rest is a fixture no
+    function targets: the unmounted piece lies there (the functions target the piece).
+    """
+    objects = {o.iri: o for o in knowledge.objects}
+    fixtures = [objects[f] for f in sorted(pallet.fixtures) if f in objects] if pallet else []
+    targets = {f.target for f in knowledge.functions.values() if f.target}
+    nuts = [f for f in fixtures if f.iri in targets]
+    rests = [f for f in fixtures if f.iri not in targets]
+    if len(rests) > 1:
+        assert pallet is not None
+        raise LayoutMappingError(
+            f"pallet <{pallet.iri}> has {len(rests)} fixtures no function targets "
+            f"({', '.join(f'<{r.iri}>' for r in rests)}); the robot reads such a fixture as "
+            "the pallet's rest, so declare at most one"
+        )
+    return nuts, (rests[0] if rests else None)
+
+
 def _workpieces(
     knowledge: CellKnowledge,
 ) -> tuple[tuple[rl.Workpiece, ...], dict[str, str]]:
-    """One robot workpiece type per goal: its pallet's nut and the piece's box and grasp."""
+    """One robot workpiece type per goal: its pallet's nut and rest, the piece's box and grasp."""
     objects = {o.iri: o for o in knowledge.objects}
     workpieces: list[rl.Workpiece] = []
     name_of_piece: dict[str, str] = {}
@@ -222,7 +245,7 @@ def _workpieces(
         goal = next(g for g in knowledge.goals if g.iri == goal_iri)
         pallet = objects.get(goal.workpiece or "")
         fixtures = set(pallet.fixtures) if pallet else set()
-        nuts = [objects[f] for f in sorted(fixtures) if f in objects]
+        nuts, rest = _pallet_fixtures(knowledge, pallet)
         # The pallet itself is the target of the pallet moves and its nut (a fixture) the target
         # of the screwing; the robot's workpiece is the piece mounted on the pallet.
         carried = sorted(
@@ -245,6 +268,7 @@ def _workpieces(
                             goal.workpiece or piece_iri,
                         )
                     ),
+                    rest_offset=_rest_offset(rest),
                     iri=piece.iri,
                 )
             )
@@ -254,6 +278,15 @@ def _workpieces(
             if goal.workpiece:
                 name_of_piece.setdefault(goal.workpiece, name)  # the pallet moves carry it
     return tuple(workpieces), name_of_piece
+
+
+def _rest_offset(rest: ProductionObject | None) -> rl.Vector3 | None:
+    if rest is None:
+        return None
+    offset = _require(
+        rest.grasp_offset, "grasp offset (the centre of the rest's surface)", rest.iri
+    )
+    return _vector(offset)
 
 
 def _worker_lane(

@@ -4,6 +4,7 @@ layout, user models and histories the rest of the stack relies on."""
 from __future__ import annotations
 
 import io
+import math
 import re
 import statistics
 from collections import defaultdict
@@ -521,9 +522,10 @@ def test_pieces_grasp_points_and_screw_points(
     assert (piece, RDF.type, SOHO.SimpleWorkpiece) in cell
     assert _vector(cell, piece, "hasSize") == pytest.approx(piece_size)
     assert _vector(cell, piece, "hasGraspOffset") == pytest.approx((0, 0, piece_size[2] / 2 + 0.02))
-    nuts = list(cell.objects(LUS[f"pallet_{pallet}"], SOHO.hasFixture))
-    assert nuts == [LUS[f"nut_{pallet}"]]
-    nut = _vector(cell, iri(nuts[0]), "hasGraspOffset")
+    fixtures = set(cell.objects(LUS[f"pallet_{pallet}"], SOHO.hasFixture))
+    rests = {LUS.rest_1121} if pallet == "1121" else set()  # the side rest (test below)
+    assert fixtures == {LUS[f"nut_{pallet}"]} | rests
+    nut = _vector(cell, LUS[f"nut_{pallet}"], "hasGraspOffset")
     assert nut is not None and nut[2] > 0.12  # above the pallet's top face
     assert abs(nut[0]) > piece_size[0] / 2 or abs(nut[1]) > piece_size[1] / 2  # beside the piece
     screwing = rows(
@@ -532,6 +534,27 @@ def test_pieces_grasp_points_and_screw_points(
                ?f a soho:Screw }}""",
     )
     assert len(screwing) == 4  # worker and cobot, on P1 and on P2
+
+
+def test_the_1121_pallet_has_a_side_rest_beside_the_seat(cell: rdflib.Graph) -> None:
+    """The finished 1121 waits on `rest_1121` while a new piece is picked onto the seat."""
+    rest = LUS.rest_1121
+    assert (rest, RDF.type, SOHO.Fixture) in cell
+    centre = _vector(cell, rest, "hasGraspOffset")  # the rest surface's centre, pallet frame
+    assert centre is not None
+    piece = _vector(cell, LUS.piece_1121, "hasSize")
+    pallet = _vector(cell, LUS.pallet_1121, "hasSize")
+    nut = _vector(cell, LUS.nut_1121, "hasGraspOffset")
+    assert piece is not None and pallet is not None and nut is not None
+    assert centre[2] == pytest.approx(pallet[2])  # on the pallet's top face
+    # The lying piece fits on the pallet, clear of the seated one and of the nut.
+    assert abs(centre[1]) + piece[1] / 2 <= pallet[1] / 2
+    assert abs(centre[0]) + piece[0] / 2 <= pallet[0] / 2
+    assert abs(centre[1]) - piece[1] / 2 >= piece[1] / 2 + 0.05
+    assert math.dist(centre[:2], nut[:2]) > piece[0] / 2 + 0.1
+    # No function works on the rest itself: unmount and release target the piece.
+    assert not list(cell.subjects(DUL.hasConstituent, rest))
+    assert not list(cell.subjects(SOHO.hasTarget, rest))
 
 
 # ---------------------------------------------------------------- workers and histories
