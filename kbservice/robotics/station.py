@@ -98,7 +98,11 @@ def _serve(
             if kind == "quit":
                 break
             if kind == "set_piece":
-                executor.set_piece(message[1], message[2])
+                executor.set_piece(message[1], message[2], rest=message[3])
+            elif kind == "unmounted":
+                executor.piece_unmounted(message[1])
+            elif kind == "released":
+                executor.piece_released(message[1])
             elif kind == "set_tight":
                 executor.set_tight(message[1], message[2])
             elif kind == "execute":
@@ -301,15 +305,23 @@ class StationRobotPort:
         if kind is rl.TaskKind.PICK_PLACE and operation.iri in self.catalog.pallet_moves:
             if operation.start_location:
                 self._set_piece(operation.start_location, None)
+                self._set_piece(operation.start_location, None, rest=True)  # the rest goes too
             if operation.end_location:
                 self._set_piece(operation.end_location, piece)
                 self._set_tight(operation.end_location, True)  # pallets arrive locked
         elif kind is rl.TaskKind.PICK and operation.location:
             self._set_piece(operation.location, piece)
         elif kind is rl.TaskKind.RELEASE and operation.location:
-            self._set_piece(operation.location, None)
+            # From the pallet's rest when the unmounted piece waits there, else from the seat:
+            # the robot process knows which, as its own release does.
+            self._tell_about("released", operation.location)
         elif kind in (rl.TaskKind.SCREW, rl.TaskKind.UNSCREW) and operation.location:
             self._set_tight(operation.location, kind is rl.TaskKind.SCREW)
+        elif kind is rl.TaskKind.UNMOUNT and operation.location:
+            # The piece goes to the pallet's rest if its type has one (the seat is then free for
+            # the next piece); else it stays loose on the seat, as after the robot's unmount.
+            self._set_tight(operation.location, False)
+            self._tell_about("unmounted", operation.location)
         elif kind is rl.TaskKind.MOUNT and operation.location:
             self._set_piece(operation.location, piece)
 
@@ -318,9 +330,13 @@ class StationRobotPort:
         self._process.close()
 
     # --- internals --------------------------------------------------------------------------
-    def _set_piece(self, location: str, piece: str | None) -> None:
+    def _set_piece(self, location: str, piece: str | None, *, rest: bool = False) -> None:
         if self._reachable(location):
-            self._process.tell("set_piece", location, piece)
+            self._process.tell("set_piece", location, piece, rest)
+
+    def _tell_about(self, event: str, location: str) -> None:
+        if self._reachable(location):
+            self._process.tell(event, location)
 
     def _set_tight(self, location: str, tight: bool) -> None:
         if self._reachable(location):

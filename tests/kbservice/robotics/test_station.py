@@ -138,3 +138,60 @@ def test_the_robot_unmounts_the_piece_it_unscrewed(catalog: RobotCatalog) -> Non
         assert [code for _, _, code, _ in recorder.outcomes] == ["success", "success"]
     finally:
         port.close()
+
+
+def _run_robot(port: StationRobotPort, clock: SimulatedClock, *functions: str) -> list[str]:
+    """Run robot functions one after the other; return their result codes."""
+    recorder = Recorder(clock)
+    for number, function in enumerate(functions):
+        port.request(_request(LUS + function, f"t{number}"), recorder)
+        clock.wait(clock.now() + 10_000.0, threading.Event())
+    return [code for _, _, code, _ in recorder.outcomes]
+
+
+def test_after_the_worker_unmounts_a_1121_the_robot_picks_a_new_piece_onto_its_seat(
+    catalog: RobotCatalog,
+) -> None:
+    """The worker lays the finished 1121 on the pallet's side rest: the seat is free."""
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        port.worker_completed(LUS + "f_place_1121_p0p2_human")
+        port.worker_completed(LUS + "f_unscrew_1121_p2_human")
+        port.worker_completed(LUS + "f_unmount_1121_p2_human")
+        assert _run_robot(port, clock, "f_pick_1121_p2_robot") == ["success"]
+        # The finished piece still waits on the rest: the robot releases it from there, and the
+        # new piece stays on its seat for mounting.
+        codes = _run_robot(port, clock, "f_release_1121_p2_robot", "f_mount_1121_p2_robot")
+        assert codes == ["success", "success"]
+    finally:
+        port.close()
+
+
+def test_the_worker_releases_the_piece_the_robot_laid_on_the_rest(catalog: RobotCatalog) -> None:
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        port.worker_completed(LUS + "f_place_1121_p0p2_human")
+        codes = _run_robot(
+            port,
+            clock,
+            "f_unscrew_1121_p2_robot",
+            "f_unmount_1121_p2_robot",
+            "f_pick_1121_p2_robot",
+        )
+        assert codes == ["success"] * 3
+        port.worker_completed(LUS + "f_release_1121_p2_human")  # from the rest, not the seat
+        # The new piece is still seated (screwing needs it) and the rest is free again (the
+        # next unmount lays the piece there).
+        codes = _run_robot(
+            port,
+            clock,
+            "f_mount_1121_p2_robot",
+            "f_screw_1121_p2_robot",
+            "f_unscrew_1121_p2_robot",
+            "f_unmount_1121_p2_robot",
+        )
+        assert codes == ["success"] * 4
+    finally:
+        port.close()
