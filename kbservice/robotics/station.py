@@ -12,16 +12,20 @@ paced on the wall clock by a timer thread for a live cell).
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import multiprocessing.connection
 import threading
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from kbservice.robotics.layout import LayoutMappingError, RobotCatalog
 from planner.executive.ports import (
     PlannedTrajectory,
+    RobotActivity,
     RobotFeedback,
     RobotResult,
     RobotTaskRequest,
@@ -29,6 +33,10 @@ from planner.executive.ports import (
 from robot.scene import layout as rl
 from robot.scene.avatar import avatar_motion_for
 
+_LOG = logging.getLogger(__name__)
+
+#: The station's control rate (Hz).
+CONTROL_RATE_HZ = 125.0
 #: How long to wait for the robot process to answer one task (wall seconds) before calling it hung.
 TASK_TIMEOUT_S = 300.0
 
@@ -53,6 +61,18 @@ class TaskSummary:
     safety_stops: int
     overruns: int
     planning_time_s: float
+    steps: tuple[StepSummary, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class StepSummary:
+    """One skill step of an executed task: what the worker's display shows about it."""
+
+    name: str
+    location: str  # the layout's place name
+    moving: bool
+    duration_s: float  # simulated
+    override_changes: tuple[tuple[float, float], ...]  # (s from the step's start, override)
 
 
 @dataclass
@@ -136,6 +156,16 @@ def _serve(
                         safety_stops=int(result.safety_stops),
                         overruns=int(result.overruns),
                         planning_time_s=float(result.planning_time_s),
+                        steps=tuple(
+                            StepSummary(
+                                s.name,
+                                s.location,
+                                s.moving,
+                                float(s.duration_s),
+                                tuple((float(a), float(b)) for a, b in s.override_changes),
+                            )
+                            for s in result.skills
+                        ),
                     )
                 )
             elif kind == "clock":
@@ -149,11 +179,17 @@ class RobotProcess:
     """The robot simulation in a spawned child process, with a thread-safe stop."""
 
     def __init__(self, layout: rl.StationLayout, *, settings: Any = None) -> None:
+        from robot.execution.control import ControlSettings
         from robot.skills.settings import ExecutorSettings
 
         # This process already isolates the robot from the service, so it plans in-process (a
-        # daemonic process may not start the planner's own worker process anyway).
-        settings = settings or ExecutorSettings(use_worker_process=False)
+        # daemonic process may not start the planner's own worker process anyway). It controls
+        # at 125 Hz (a UR CB-series controller's rate): the station then simulates about 20x
+        # faster than real time, enough to stay ahead of a live session's accelerated clock.
+        settings = settings or ExecutorSettings(
+            use_worker_process=False,
+            control=ControlSettings(rate_hz=CONTROL_RATE_HZ, tick_budget_s=1.0 / CONTROL_RATE_HZ),
+        )
         context = multiprocessing.get_context("spawn")
         self._stop = context.Event()
         self._connection, child = context.Pipe()
@@ -191,6 +227,18 @@ class RobotProcess:
         assert isinstance(answer, TaskSummary)
         return answer
 
+    def wait_ready(self, timeout_s: float = 120.0) -> bool:
+        """Return once the child has loaded its simulation (True), or False after `timeout_s`."""
+        with self._lock:
+            try:
+                self._connection.send(("clock",))
+                if not self._connection.poll(timeout_s):
+                    return False
+                self._connection.recv()
+            except (EOFError, BrokenPipeError, ConnectionResetError, OSError):
+                return False
+        return True
+
     def stop_motion(self) -> None:
         """Halt the running motion at its next control tick (any thread, never blocks)."""
         self._stop.set()
@@ -205,6 +253,27 @@ class RobotProcess:
         self._process.join(timeout=10)
         if self._process.is_alive():
             self._process.kill()
+
+
+@dataclass(frozen=True, slots=True)
+class _Status:
+    task_id: str
+    activity: RobotActivity
+    location: str | None
+    override: float
+    step: str
+
+
+def _logged(call: Callable[[], None]) -> Callable[[], None]:
+    """Return `call` with its exception logged (a background thread has nobody to raise to)."""
+
+    def run() -> None:
+        try:
+            call()
+        except Exception:
+            _LOG.exception("the robot port's background call failed")
+
+    return run
 
 
 def _crashed(message: str) -> TaskSummary:
@@ -225,6 +294,7 @@ class StationRobotPort:
         now: Callable[[], float],
         schedule: Callable[[float, Callable[[], None]], Any],
         process: RobotProcess | None = None,
+        background: bool = False,
     ) -> None:
         self.catalog = catalog
         self.log = StationLog()
@@ -234,6 +304,14 @@ class StationRobotPort:
         self._worker: tuple[rl.HumanTask, float] | None = None
         self._cancelled: set[str] = set()
         self._halted = False
+        # A live cell must not hold the executive while the robot plans and simulates a task
+        # (a worker's confirmation would wait behind it): one thread talks to the process, in
+        # the order the calls came. A simulated shift stays synchronous, hence deterministic.
+        self._talker = (
+            ThreadPoolExecutor(max_workers=1, thread_name_prefix="soho-robot-port")
+            if background
+            else None
+        )
 
     # --- RobotPort --------------------------------------------------------------------------
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
@@ -255,7 +333,18 @@ class StationRobotPort:
                 ),
             )
             return
-        summary = self._process.execute(robot_task, self._worker_path())
+        worker_path = self._worker_path()
+        self._submit(lambda: self._run(task, feedback, robot_task, worker_path, start))
+
+    def _run(
+        self,
+        task: RobotTaskRequest,
+        feedback: RobotFeedback,
+        robot_task: rl.RobotTask,
+        worker_path: Any,
+        start: float,
+    ) -> None:
+        summary = self._process.execute(robot_task, worker_path)
         self.log.executed.append((task.task_id, summary))
         if summary.tcp_paths:
             trajectory = _display_trajectory(summary)
@@ -263,6 +352,7 @@ class StationRobotPort:
         self._schedule(
             start + summary.duration_s / 2, lambda: self._report_progress(task.task_id, feedback)
         )
+        self._schedule_statuses(task.task_id, feedback, start, summary)
         result = _RESULT_OF_CODE.get(summary.code, RobotResult.FAILED)
         self._schedule(
             start + summary.duration_s,
@@ -327,20 +417,28 @@ class StationRobotPort:
 
     def close(self) -> None:
         """End the robot process."""
+        if self._talker is not None:
+            self._talker.shutdown(wait=True, cancel_futures=True)
         self._process.close()
+
+    def _submit(self, call: Callable[[], None]) -> None:
+        if self._talker is None:
+            call()
+        else:
+            self._talker.submit(_logged(call))
 
     # --- internals --------------------------------------------------------------------------
     def _set_piece(self, location: str, piece: str | None, *, rest: bool = False) -> None:
         if self._reachable(location):
-            self._process.tell("set_piece", location, piece, rest)
+            self._submit(lambda: self._process.tell("set_piece", location, piece, rest))
 
     def _tell_about(self, event: str, location: str) -> None:
         if self._reachable(location):
-            self._process.tell(event, location)
+            self._submit(lambda: self._process.tell(event, location))
 
     def _set_tight(self, location: str, tight: bool) -> None:
         if self._reachable(location):
-            self._process.tell("set_tight", location, tight)
+            self._submit(lambda: self._process.tell("set_tight", location, tight))
 
     def _reachable(self, location: str) -> bool:
         try:
@@ -356,6 +454,41 @@ class StationRobotPort:
         try:
             return avatar_motion_for(task, self.catalog.layout)
         except Exception:
+            return None
+
+    def _schedule_statuses(
+        self, task_id: str, feedback: RobotFeedback, start: float, summary: TaskSummary
+    ) -> None:
+        """Replay the task's steps as status reports: moving or working where, and every change
+        of the speed override (zero: stopped by speed-and-separation monitoring)."""
+        offset = start
+        for step in summary.steps:
+            location = self._iri_of(step.location)
+            activity = RobotActivity.MOVING if step.moving else RobotActivity.WORKING
+            changes = step.override_changes or ((0.0, 1.0),)
+            for delay, override in changes:
+                state = RobotActivity.STOPPED if override <= 0.0 else activity
+                report = _Status(task_id, state, location, override, step.name)
+                self._schedule(offset + delay, partial(self._report_status, feedback, report))
+            offset += step.duration_s
+
+    def _report_status(self, feedback: RobotFeedback, status: _Status) -> None:
+        if status.task_id in self._cancelled or self._halted:
+            return
+        feedback.status(
+            status.task_id,
+            status.activity,
+            location=status.location,
+            speed_override=status.override,
+            step=status.step,
+        )
+
+    def _iri_of(self, place: str) -> str | None:
+        if not place:
+            return None
+        try:
+            return self.catalog.layout.place(place).iri or None
+        except Exception:  # a step at a place the layout does not know: no location to show
             return None
 
     def _report_progress(self, task_id: str, feedback: RobotFeedback) -> None:

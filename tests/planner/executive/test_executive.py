@@ -53,6 +53,7 @@ from planner.executive import (
     WorkerBehaviour,
     read_execution_log,
 )
+from planner.validate import validate_plan
 from tests.planner.executive.cells import COBOT, FUNCTION, WORKER, Durations, station, supportive
 from tests.planner.executive.support import solver
 
@@ -300,6 +301,34 @@ def test_a_task_beyond_its_bound_triggers_a_replan_and_the_goals_are_still_done(
     done = next(e for e in shift.of(TaskCompleted) if e.task_id == failed.task_id)
     assert done.time_s == 17.0 and done.duration_s == 16.0
     assert shift.result.plan_version == 2
+
+
+def test_the_executed_timeline_of_a_repaired_shift_is_one_the_domain_allows() -> None:
+    domain, problem = station(2)
+    shift = run_shift(
+        domain, problem, human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0))
+    )
+    assert shift.result.completed and shift.result.plan_version == 2
+    result = shift.result
+    assert result.final_problem is not None
+    executed = result.executed_plan()
+    report = validate_plan(result.final_domain, result.final_problem, executed, observed=True)
+    assert report.valid, report.violations
+    place = min(
+        (t for t in executed.tokens() if t.value == "place"), key=lambda t: t.scheduled_start
+    )
+    # moving a task's end off its observed time is caught
+    late = replace(place, scheduled_end=place.scheduled_end + 50)
+    timelines = tuple(
+        replace(tl, tokens=tuple(late if t.id == place.id else t for t in tl.tokens))
+        for tl in executed.timelines
+    )
+    assert not validate_plan(
+        result.final_domain,
+        result.final_problem,
+        replace(executed, timelines=timelines),
+        observed=True,
+    ).valid
 
 
 def test_a_no_show_times_out_and_the_task_is_requested_again() -> None:
@@ -646,6 +675,65 @@ def test_robot_status_reports_become_events_in_order_with_the_override_clamped()
             (RobotActivity.STOPPED, "P2", 0.0, ""),
             (RobotActivity.WORKING, "P2", 1.0, "fasten"),
         ]
+
+
+@pytest.mark.parametrize("reporting", [False, True])
+def test_a_late_robot_that_keeps_reporting_is_waited_for_a_silent_one_abandoned(
+    reporting: bool,
+) -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = solver(domain, problem)
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    class SlowRobot:
+        """Takes over twice its upper bound (held by the worker's presence, say)."""
+
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            upper = task.bounds_s[1] or task.expected_s
+            total = 2.2 * upper
+            if reporting:
+                for k in range(1, 12):
+                    threading.Timer(
+                        total * k / 12,
+                        feedback.status,
+                        (task.task_id, RobotActivity.STOPPED),
+                        {"speed_override": 0.0},
+                    ).start()
+            threading.Timer(total, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def halt(self) -> None:
+            pass
+
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=Human(),
+        robot=SlowRobot(),
+        clock=WallClock(),
+        replanner=solver,
+        options=ExecutiveOptions(max_overruns_per_task=2),
+    )
+    result = executive.run()
+    if reporting:
+        assert result.completed, result.reason
+    else:
+        assert result.cause is StopCause.TASK_ABANDONED, result.reason
 
 
 # -- the log and many shifts ---------------------------------------------------------------------
