@@ -12,6 +12,7 @@ handed to the executive, so an acknowledged confirmation survives a crash.
 from __future__ import annotations
 
 import logging
+import math
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -277,7 +278,8 @@ class SessionManager:
         learner = self._knowledge.write(
             lambda kb: PerformanceLearner(kb=kb, shift_start=datetime.now(UTC))
         )
-        executive.bus.subscribe(self._recorder(session_id))
+        final: list[Callable[[], None]] = []
+        executive.bus.subscribe(self._recorder(session_id, final))
         if station is not None:
             executive.bus.subscribe(follow_worker(station))
         executive.bus.subscribe(self._learning(session_id, learner))
@@ -293,9 +295,18 @@ class SessionManager:
         self._append(session_id, "session_running", 1, None, {"plan": loaded.stored.id})
         try:
             result = executive.run()
+        except BaseException:
+            for call in final:
+                call()
+            raise
         finally:
             if station is not None:
                 station.close()
+        self._append(
+            session_id, "execution_checked", result.plan_version, None, _checked(result, station)
+        )
+        for call in final:  # the shift's last event, now that its check is on record
+            call()
         status = SessionStatus.FINISHED if result.completed else SessionStatus.STOPPED
         self._end(session_id, status, result.reason, plan_version=result.plan_version)
 
@@ -328,12 +339,24 @@ class SessionManager:
         self._hub.publish(record)
         return record
 
-    def _recorder(self, session_id: str) -> Callable[[ExecutionEvent], None]:
-        """Return the subscriber that keeps the task table and the event records."""
+    def _recorder(
+        self, session_id: str, final: list[Callable[[], None]] | None = None
+    ) -> Callable[[ExecutionEvent], None]:
+        """Return the subscriber that keeps the task table and the event records.
+
+        With `final`, the shift's last event (and the status it sets) is not recorded but left
+        there as a call, so the session can record what it checked about the execution first.
+        """
 
         version = [1]  # the plan version the session record holds
 
         def record(event: ExecutionEvent) -> None:
+            if final is not None and isinstance(event, ShiftFinished | ShiftStopped):
+                final.append(lambda: _record(event))
+                return
+            _record(event)
+
+        def _record(event: ExecutionEvent) -> None:
             data = event_to_dict(event)
             task_id = None
             if isinstance(event, TaskEvent):
@@ -511,3 +534,38 @@ class SessionManager:
 def is_final(kind: str) -> bool:
     """Return whether an event ends its session's stream."""
     return kind in FINAL_EVENTS
+
+
+def _checked(result: Any, station: Any) -> dict[str, Any]:
+    """Return what the session's record keeps about its execution: whether the independent
+    validator accepts the executed timeline, and the robot's safety figures."""
+    data: dict[str, Any] = {"completed": result.completed, "cycle_time_s": result.cycle_time_s}
+    if result.completed:
+        data.update(_validated(result))
+    else:
+        data.update(executed_valid=None, violations=[])  # a stopped shift's rest never ran
+    if station is not None:
+        separation = station.log.min_separation_m
+        data["robot"] = {
+            "kind": "station",
+            "tasks": len(station.log.executed),
+            "safety_stops": station.log.safety_stops,
+            "min_separation_m": None if math.isinf(separation) else round(separation, 4),
+        }
+    return data
+
+
+def _validated(result: Any) -> dict[str, Any]:
+    from planner.validate import validate_plan
+
+    try:
+        report = validate_plan(
+            result.final_domain, result.final_problem, result.executed_plan(), observed=True
+        )
+    except Exception as error:  # the check must never fail the session it reports on
+        _LOG.exception("checking the executed timeline failed")
+        return {"executed_valid": None, "violations": [f"the check failed: {error}"]}
+    return {
+        "executed_valid": report.valid,
+        "violations": [str(v) for v in report.violations[:20]],
+    }

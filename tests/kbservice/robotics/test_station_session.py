@@ -16,6 +16,8 @@ from tests.kbservice.test_e2e import run_session
 
 pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
 LUS = "https://soho-cell.org/ontologies/lus_cell#"
+#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring (robot.safety).
+INTRUSION_DISTANCE_M = 0.15
 
 
 @pytest.fixture(scope="module")
@@ -50,6 +52,11 @@ def test_a_session_with_the_pybullet_robot_finishes_and_reports_what_the_robot_d
     records = events.json()
     kinds = [e["kind"] for e in records]
     assert "trajectory_planned" in kinds and "robot_status" in kinds
+    (checked,) = [e["data"] for e in records if e["kind"] == "execution_checked"]
+    assert checked["executed_valid"] is True, checked["violations"]
+    assert checked["robot"]["tasks"] >= len(robot_done)
+    separation = checked["robot"]["min_separation_m"]
+    assert separation is None or separation > INTRUSION_DISTANCE_M
     statuses = [e["data"] for e in records if e["kind"] == "robot_status"]
     assert {s["activity"] for s in statuses} >= {"moving", "working"}
     assert any(s["location"] and s["location"].startswith(LUS + "position_p") for s in statuses)
