@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
-from importlib import resources
-from pathlib import Path
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
@@ -23,16 +21,14 @@ from kbservice.api.routes import (
     ontology,
     planning,
     sessions,
+    station,
     workers,
 )
 from kbservice.service import CellService
 from kbservice.settings import Settings
+from kbservice.web import mount_web_app
 
 API_TITLE = "soho-cell cell service"
-
-
-def _web_root() -> Path:
-    return Path(str(resources.files("kbservice") / "web"))
 
 
 def create_app(settings: Settings | None = None, *, service: CellService | None = None) -> FastAPI:
@@ -65,7 +61,7 @@ def create_app(settings: Settings | None = None, *, service: CellService | None 
     )
     app.state.service = cell
     install_error_handlers(app)
-    for module in (auth, workers, knowledge, planning, sessions, ontology, audit, health):
+    for module in (auth, workers, knowledge, station, planning, sessions, ontology, audit, health):
         app.include_router(module.router)
     _mount_pages(app, docs=settings.docs)
     app.add_middleware(SecurityHeaders)
@@ -82,12 +78,7 @@ def create_app(settings: Settings | None = None, *, service: CellService | None 
 
 
 def _mount_pages(app: FastAPI, *, docs: bool) -> None:
-    index = (_web_root() / "index.html").read_text(encoding="utf-8")
-
-    @app.get("/", include_in_schema=False, response_class=HTMLResponse)
-    def worker_interface() -> HTMLResponse:
-        return HTMLResponse(index)
-
+    mount_web_app(app)
     if not docs:
         return
     import swagger_ui_bundle

@@ -24,7 +24,7 @@ from kbservice.cell.interface_port import InterfaceWorker
 from kbservice.cell.knowledge import CellKnowledgeBase
 from kbservice.cell.planning import BatchRequest, Objective
 from kbservice.cell.plans import LoadedPlan, PlanBook
-from kbservice.cell.standin import StandInRobot
+from kbservice.cell.standin import StandInRobot, stand_in_geometry
 from kbservice.errors import ConflictError
 from kbservice.store.sessions import (
     EventRecord,
@@ -42,6 +42,7 @@ from planner.executive import (
     ExecutionSnapshot,
     Executive,
     ExecutiveOptions,
+    Replanned,
     ShiftFinished,
     ShiftStopped,
     TaskCompleted,
@@ -250,7 +251,11 @@ class SessionManager:
             loaded.domain,
             loaded.problem,
             human=port,
-            robot=StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF),
+            robot=StandInRobot(
+                clock,
+                seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF,
+                geometry=stand_in_geometry(self._knowledge.knowledge()),
+            ),
             clock=clock,
             replanner=replanner,
             options=ExecutiveOptions(
@@ -332,9 +337,19 @@ class SessionManager:
             elif event.plan_version != version[0]:
                 self._store.update(session_id, plan_version=event.plan_version)
                 version[0] = event.plan_version
+            if isinstance(event, Replanned):
+                self._withdraw(session_id, kept=frozenset(event.kept_running))
             self._append(session_id, event.kind, event.plan_version, task_id, data)
 
         return record
+
+    def _withdraw(self, session_id: str, *, kept: frozenset[str]) -> None:
+        """Mark the open tasks a new plan did not keep as cancelled (the executive withdrew
+        them), so the session's `current` tasks are the ones still asked for."""
+        for task in self._store.tasks(session_id):
+            open_ = task.status in (TaskStatus.REQUESTED, TaskStatus.STARTED)
+            if open_ and task.executive_id not in kept:
+                self._store.set_task_status(task.id, TaskStatus.CANCELLED)
 
     def _track(self, session_id: str, event: TaskEvent, task_id: str) -> None:
         if isinstance(event, TaskDispatched):

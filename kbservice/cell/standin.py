@@ -1,23 +1,117 @@
 """The robot's stand-in for live sessions: each task takes a duration sampled within the plan's
-bounds on the session clock, then succeeds. The PyBullet robot replaces it (issue 9)."""
+bounds on the session clock, then succeeds. The PyBullet robot replaces it (issue 9).
+
+So that the interface has a planned motion to show before the robot moves, the stand-in also
+reports a simple tool path for each task whose function has a location with a pose: up to a
+travel height, across, down to the working point (and on to the end location for a move),
+spread over the first part of the task's duration.
+"""
 
 from __future__ import annotations
 
+import itertools
 import random
 import threading
+from collections.abc import Mapping
+from dataclasses import dataclass
 
+import soho
 from kbservice.cell.clock import ScaledClock
 from planner.executive import RobotFeedback, RobotResult, RobotTaskRequest
+from planner.executive.ports import PlannedTrajectory
+
+Point = tuple[float, float, float]  # x, y, z in metres, cell frame
+
+#: How far above the highest working point the tool travels between points (metres).
+TRAVEL_CLEARANCE_M = 0.3
+#: How far above a location's surface (its pose plus its box's height) the tool works (metres).
+WORK_HEIGHT_M = 0.05
+#: The share of a task's duration the stand-in spends moving; the rest it works at the target.
+MOVE_SHARE = 0.4
+#: Points per straight segment of a reported path.
+SEGMENT_POINTS = 6
+TCP_JOINTS = ("tcp_x", "tcp_y", "tcp_z")
+
+
+@dataclass(frozen=True, slots=True)
+class StandInGeometry:
+    """Where the stand-in's tool goes: per function IRI the points it visits, and its home."""
+
+    waypoints: Mapping[str, tuple[Point, ...]]
+    home: Point
+
+
+def stand_in_geometry(knowledge: soho.CellKnowledge) -> StandInGeometry:
+    """Return the working points of every robot function whose locations have poses.
+
+    A function with a start and an end location visits both (a move); otherwise it works at
+    its location. Home is above the robot's track (soho:LinearTrack), else above the first
+    point.
+    """
+    locations = {loc.iri: loc for loc in knowledge.locations}
+
+    def point(iri: str | None) -> Point | None:
+        location = locations.get(iri or "")
+        if location is None or location.pose is None:
+            return None
+        height = location.footprint.size.z if location.footprint else 0.0
+        p = location.pose.position
+        return (p.x, p.y, p.z + height + WORK_HEIGHT_M)
+
+    waypoints: dict[str, tuple[Point, ...]] = {}
+    for function in knowledge.functions.values():
+        if not any(p.kind is soho.AgentKind.ROBOT for p in function.performers):
+            continue
+        candidates: tuple[Point | None, ...] = (
+            (point(function.start_location), point(function.end_location))
+            if function.is_pick_place
+            else (point(function.location),)
+        )
+        found = tuple(p for p in candidates if p is not None)
+        if found:
+            waypoints[function.iri] = found
+    top = max((p[2] for ps in waypoints.values() for p in ps), default=1.0) + TRAVEL_CLEARANCE_M
+    tracks = [o for o in knowledge.objects if "LinearTrack" in o.classes and o.pose is not None]
+    if tracks and tracks[0].pose is not None:
+        centre = tracks[0].pose.position
+        home = (centre.x, centre.y, top)
+    else:
+        first = next((ps[0] for ps in waypoints.values()), (0.0, 0.0, 0.0))
+        home = (first[0], first[1], top)
+    return StandInGeometry(waypoints, home)
+
+
+def tool_path(start: Point, waypoints: tuple[Point, ...], *, travel_z: float) -> list[Point]:
+    """Return a path (N points, metres) from `start` through `waypoints`: up to `travel_z`,
+    across, down to each point in turn."""
+    corners: list[Point] = [start]
+    for target in waypoints:
+        here = corners[-1]
+        corners += [(here[0], here[1], travel_z), (target[0], target[1], travel_z), target]
+    path: list[Point] = [start]
+    for a, b in itertools.pairwise(corners):
+        if a == b:
+            continue
+        for i in range(1, SEGMENT_POINTS + 1):
+            f = i / SEGMENT_POINTS
+            path.append(
+                (a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f)
+            )
+    return path
 
 
 class StandInRobot:
     """A `RobotPort` on a `ScaledClock`: timers report each task's outcome."""
 
-    def __init__(self, clock: ScaledClock, *, seed: int = 0) -> None:
+    def __init__(
+        self, clock: ScaledClock, *, seed: int = 0, geometry: StandInGeometry | None = None
+    ) -> None:
         self._clock = clock
         self._rng = random.Random(seed)
         self._lock = threading.Lock()
         self._timers: dict[str, tuple[threading.Timer, RobotFeedback]] = {}
+        self._geometry = geometry
+        self._tool: Point | None = geometry.home if geometry else None
 
     def duration_of(self, task: RobotTaskRequest) -> float:
         """Return a duration (clock seconds) within the task's bounds, most likely near its
@@ -30,9 +124,28 @@ class StandInRobot:
         with self._lock:
             return self._rng.triangular(lower, high, mode)
 
+    def trajectory_of(self, task: RobotTaskRequest, duration_s: float) -> PlannedTrajectory | None:
+        """Return the tool path this task would take (None when its function has no pose),
+        timed over the moving share of `duration_s` seconds; the tool ends there."""
+        geometry = self._geometry
+        waypoints = geometry.waypoints.get(task.function or "") if geometry else None
+        if geometry is None or not waypoints:
+            return None
+        with self._lock:
+            start = self._tool or geometry.home
+            self._tool = waypoints[-1]
+        path = tool_path(start, waypoints, travel_z=geometry.home[2])
+        moving = max(duration_s, 0.0) * MOVE_SHARE
+        last = max(len(path) - 1, 1)
+        times = tuple(moving * i / last for i in range(len(path)))
+        return PlannedTrajectory(TCP_JOINTS, times, tuple(path))
+
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
-        """Start the task: its outcome is reported after the sampled duration."""
+        """Start the task: its path is reported now, its outcome after the sampled duration."""
         duration = self.duration_of(task)
+        trajectory = self.trajectory_of(task, duration)
+        if trajectory is not None:
+            feedback.trajectory(task.task_id, trajectory)
 
         def done() -> None:
             with self._lock:

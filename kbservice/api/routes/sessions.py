@@ -99,7 +99,11 @@ def get_session(session_id: str, user: CurrentUser, service: ServiceDep) -> Sess
     """Return the session (an interrupted one with the tasks it had executed)."""
     record = service.session_store.get(session_id)
     service.guard.check(user, WorkerAction.READ_SESSION, record.worker_iri, detail=session_id)
-    return session_detail(service.knowledge.catalog(), service.sessions.view(session_id))
+    return session_detail(
+        service.knowledge.catalog(),
+        service.sessions.view(session_id),
+        clock_rate=service.settings.time_scale,
+    )
 
 
 @router.post(

@@ -77,6 +77,9 @@ class SessionDetail(SessionPublic):
     """A session with its current, next and executed tasks."""
 
     time_s: float | None = Field(description="the session clock now (null when not running)")
+    clock_rate: float = Field(
+        default=1.0, description="session-clock seconds per wall-clock second (SOHO_TIME_SCALE)"
+    )
     current: list[TaskPublic]
     upcoming: list[UpcomingTask]
     executed: list[TaskPublic]
@@ -160,8 +163,10 @@ def _session_fields(catalog: Catalog, session: SessionRecord) -> dict[str, Any]:
     }
 
 
-def session_detail(catalog: Catalog, view: SessionView) -> SessionDetail:
-    """Return a session with its tasks."""
+def session_detail(
+    catalog: Catalog, view: SessionView, *, clock_rate: float = 1.0
+) -> SessionDetail:
+    """Return a session with its tasks (`clock_rate`: session seconds per wall second)."""
     snapshot = view.snapshot
     upcoming = []
     if snapshot is not None:
@@ -180,6 +185,7 @@ def session_detail(catalog: Catalog, view: SessionView) -> SessionDetail:
     return SessionDetail(
         **_session_fields(catalog, view.record),
         time_s=None if snapshot is None else snapshot.time_s,
+        clock_rate=clock_rate,
         current=[task_public(catalog, t) for t in view.current],
         upcoming=upcoming,
         executed=[task_public(catalog, t) for t in view.executed],
