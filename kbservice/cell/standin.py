@@ -13,11 +13,11 @@ import itertools
 import random
 import threading
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import soho
 from kbservice.cell.clock import ScaledClock
-from planner.executive import RobotFeedback, RobotResult, RobotTaskRequest
+from planner.executive import RobotActivity, RobotFeedback, RobotResult, RobotTaskRequest
 from planner.executive.ports import PlannedTrajectory
 
 Point = tuple[float, float, float]  # x, y, z in metres, cell frame
@@ -35,10 +35,12 @@ TCP_JOINTS = ("tcp_x", "tcp_y", "tcp_z")
 
 @dataclass(frozen=True, slots=True)
 class StandInGeometry:
-    """Where the stand-in's tool goes: per function IRI the points it visits, and its home."""
+    """Where the stand-in's tool goes: per function IRI the points it visits and the location
+    (IRI) it works at, and its home."""
 
     waypoints: Mapping[str, tuple[Point, ...]]
     home: Point
+    places: Mapping[str, str] = field(default_factory=dict)
 
 
 def stand_in_geometry(knowledge: soho.CellKnowledge) -> StandInGeometry:
@@ -59,9 +61,13 @@ def stand_in_geometry(knowledge: soho.CellKnowledge) -> StandInGeometry:
         return (p.x, p.y, p.z + height + WORK_HEIGHT_M)
 
     waypoints: dict[str, tuple[Point, ...]] = {}
+    places: dict[str, str] = {}
     for function in knowledge.functions.values():
         if not any(p.kind is soho.AgentKind.ROBOT for p in function.performers):
             continue
+        place = function.end_location if function.is_pick_place else function.location
+        if place:
+            places[function.iri] = place
         candidates: tuple[Point | None, ...] = (
             (point(function.start_location), point(function.end_location))
             if function.is_pick_place
@@ -78,7 +84,7 @@ def stand_in_geometry(knowledge: soho.CellKnowledge) -> StandInGeometry:
     else:
         first = next((ps[0] for ps in waypoints.values()), (0.0, 0.0, 0.0))
         home = (first[0], first[1], top)
-    return StandInGeometry(waypoints, home)
+    return StandInGeometry(waypoints, home, places)
 
 
 def tool_path(start: Point, waypoints: tuple[Point, ...], *, travel_z: float) -> list[Point]:
@@ -140,12 +146,35 @@ class StandInRobot:
         times = tuple(moving * i / last for i in range(len(path)))
         return PlannedTrajectory(TCP_JOINTS, times, tuple(path))
 
+    def place_of(self, task: RobotTaskRequest) -> str | None:
+        """Return the location (IRI) the task works at, when its function names one."""
+        if self._geometry is None:
+            return None
+        return self._geometry.places.get(task.function or "")
+
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
-        """Start the task: its path is reported now, its outcome after the sampled duration."""
+        """Start the task: its path and "moving" are reported now, "working" after the moving
+        share of the sampled duration, the outcome at its end."""
         duration = self.duration_of(task)
         trajectory = self.trajectory_of(task, duration)
         if trajectory is not None:
             feedback.trajectory(task.task_id, trajectory)
+        place = self.place_of(task)
+        feedback.status(
+            task.task_id, RobotActivity.MOVING, location=place, speed_override=1.0, step="move"
+        )
+
+        def working() -> None:
+            with self._lock:
+                if task.task_id not in self._timers:
+                    return  # cancelled or halted meanwhile
+            feedback.status(
+                task.task_id, RobotActivity.WORKING, location=place, speed_override=1.0, step="work"
+            )
+
+        work_timer = threading.Timer(self._clock.wall_delay(duration * MOVE_SHARE), working)
+        work_timer.daemon = True
+        work_timer.start()
 
         def done() -> None:
             with self._lock:
