@@ -1,0 +1,151 @@
+"""What each worker sees: the novice every step of a task, the expert one line; the
+left-handed expert's big buttons on the left (tablet and phone); the customization panel
+stores a change in the profile and the page follows it at once."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from playwright.sync_api import Browser, Page
+
+from tests.kbservice.support import Cell
+from tests.kbservice.web.conftest import PHONE, TABLET
+from tests.kbservice.web.support import (
+    device,
+    log_in,
+    screenshot,
+    start_batch,
+    stop_sessions,
+    wait_for_task,
+)
+
+
+def first_task(browser: Browser, cell: Cell, username: str, *, viewport: dict[str, int]) -> Page:
+    """Log `username` in, start one 1121 pallet and wait for their first task."""
+    context = device(browser, viewport=viewport)
+    page = log_in(context, cell, username)
+    start_batch(page, "1121", 1)
+    wait_for_task(page)
+    page.wait_for_selector(".task-panel .instructions")
+    return page
+
+
+def centre_x(page: Page, selector: str) -> float:
+    box = page.locator(selector).bounding_box()
+    assert box is not None, f"{selector} is not visible"
+    return box["x"] + box["width"] / 2
+
+
+@pytest.fixture
+def ends_sessions(web_cell: Cell) -> Iterator[None]:
+    yield
+    stop_sessions(web_cell)
+
+
+def test_novice_and_expert_see_different_instructions_for_the_same_task(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    novice = first_task(browser, web_cell, "anna", viewport=TABLET)
+    novice_task = novice.inner_text("[data-testid=task-id]")
+    novice_steps = novice.locator("[data-testid=steps] li").all_inner_texts()
+    novice_detail = novice.get_attribute(".instructions", "data-detail")
+    screenshot(novice, "task-novice")
+    novice.context.close()
+    stop_sessions(web_cell)
+
+    expert = first_task(browser, web_cell, "carla", viewport=TABLET)
+    assert expert.inner_text("[data-testid=task-id]") == novice_task  # the same task
+    assert novice_detail == "extended" and len(novice_steps) >= 3
+    assert expert.get_attribute(".instructions", "data-detail") == "plain"
+    assert expert.locator("[data-testid=steps]").count() == 0
+    plain = expert.inner_text(".instructions .plain")
+    assert plain and plain not in novice_steps
+    screenshot(expert, "task-expert")
+    # The expert may still open every step of this one task.
+    expert.click(".instructions button.link")
+    assert expert.locator("[data-testid=steps] li").all_inner_texts() == novice_steps
+    expert.context.close()
+
+
+def test_the_left_handed_experts_buttons_are_on_the_left(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    for viewport in (TABLET, PHONE):
+        page = first_task(browser, web_cell, "carla", viewport=viewport)
+        assert page.get_attribute("html", "data-hand") == "left"
+        middle = viewport["width"] / 2
+        assert centre_x(page, "button.done") < middle
+        box = page.locator("button.done").bounding_box()
+        assert box is not None and box["height"] >= 48 and box["width"] >= 48
+        if viewport is PHONE:
+            page.locator("button.done").scroll_into_view_if_needed()
+            screenshot(page, "phone-expert")
+        page.context.close()
+        stop_sessions(web_cell)
+    right_handed = first_task(browser, web_cell, "anna", viewport=TABLET)
+    assert centre_x(right_handed, "button.done") > TABLET["width"] / 2
+    right_handed.context.close()
+
+
+def test_the_customization_panel_stores_preferences_in_the_profile(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    anna = web_cell.login("anna")
+    page = first_task(browser, web_cell, "anna", viewport=TABLET)
+    assert page.get_attribute(".instructions", "data-detail") == "extended"
+    page.click("button:has-text('Settings')")
+    page.wait_for_selector("dialog.settings-dialog[open]")
+    screenshot(page, "settings", selector="dialog.settings-dialog")
+
+    page.check("#pref-instruction_detail-plain")
+    page.wait_for_selector(".save-status:has-text('Saved')")
+    page.check("#pref-handedness-left")
+    page.wait_for_selector(".save-status:has-text('Saved')")
+    page.uncheck("#pref-audio")
+    page.wait_for_selector(".save-status:has-text('Saved')")
+    page.check("#pref-text_size-x-large")
+    page.wait_for_selector(".save-status:has-text('Saved')")
+    profile = web_cell.client.get("/api/workers/worker_anna", headers=anna).json()
+    prefs = profile["preferences"]
+    assert prefs["instruction_detail"] == "plain" and prefs["handedness"] == "left"
+    assert prefs["audio"] is False and prefs["text_size"] == "x-large"
+
+    page.keyboard.press("Escape")
+    page.wait_for_selector("dialog.settings-dialog", state="detached")
+    assert page.get_attribute(".instructions", "data-detail") == "plain"
+    assert centre_x(page, "button.done") < TABLET["width"] / 2
+    assert page.get_attribute("html", "data-text-size") == "x-large"
+
+    # A reload (or another device) starts from the stored profile.
+    page.reload()
+    page.wait_for_selector(".task-panel .instructions")
+    assert page.get_attribute(".instructions", "data-detail") == "plain"
+    response = web_cell.client.patch(
+        "/api/workers/worker_anna/preferences",
+        headers=anna,
+        json={
+            "instruction_detail": "extended",
+            "handedness": "right",
+            "audio": True,
+            "text_size": "large",
+        },
+    )
+    assert response.status_code == 200, response.text
+    page.context.close()
+
+
+def test_keyboard_shortcuts_start_and_complete_the_task(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    page = first_task(browser, web_cell, "bruno", viewport=TABLET)
+    task = page.get_attribute(".task-panel", "data-task-id")
+    page.keyboard.press("s")
+    page.wait_for_selector(".task-panel .badge.started")
+    page.keyboard.press("d")
+    page.wait_for_function(
+        "id => document.querySelector('.task-panel').dataset.taskId !== id", arg=task
+    )
+    detail = web_cell.client.get(f"/api/tasks/{task}", headers=web_cell.login("bruno")).json()
+    assert detail["status"] == "completed"
+    page.context.close()
