@@ -149,3 +149,22 @@ def test_keyboard_shortcuts_start_and_complete_the_task(
     detail = web_cell.client.get(f"/api/tasks/{task}", headers=web_cell.login("bruno")).json()
     assert detail["status"] == "completed"
     page.context.close()
+
+
+def test_a_problem_with_a_reason_makes_the_plan_change_on_the_page(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    page = first_task(browser, web_cell, "bruno", viewport=TABLET)
+    task = page.get_attribute(".task-panel", "data-task-id")
+    page.click("button.problem")
+    page.wait_for_selector("dialog.problem-dialog[open]")
+    page.fill("#problem-reason", "the pallet lock is stuck")
+    screenshot(page, "problem", selector="dialog.problem-dialog")
+    page.click("dialog.problem-dialog button[data-choice=redo]")
+    page.wait_for_selector(".toast:has-text('Reported')")
+    page.wait_for_selector("[data-testid=session-status]:has-text('plan v2')", timeout=30_000)
+    page.wait_for_selector(".gantt-panel:has-text('1 replan')")
+    failed = web_cell.client.get(f"/api/tasks/{task}", headers=web_cell.login("bruno")).json()
+    assert failed["status"] == "failed"
+    assert page.locator(".toast.error").count() == 0
+    page.context.close()

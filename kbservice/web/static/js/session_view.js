@@ -3,7 +3,7 @@
 // Gantt. Every device following the session renders the same event stream.
 
 import { get, post } from "./api.js";
-import { playRobotCue, unlockAudio } from "./audio.js";
+import { cuesPlayed, playRobotCue, unlockAudio } from "./audio.js";
 import { fill, h, localName, seconds } from "./dom.js";
 import { gantt } from "./gantt.js";
 import { header } from "./header.js";
@@ -116,7 +116,10 @@ export class SessionView {
   // --- data ---------------------------------------------------------------------------------
   onEvent(event) {
     const { cue } = this.model.apply(event);
-    if (cue && this.app.prefs.audio) playRobotCue();
+    if (cue && this.app.prefs.audio) {
+      playRobotCue();
+      document.body.dataset.cues = String(cuesPlayed());
+    }
     document.body.dataset.lastSeq = String(event.seq);
     this.render();
     this.refresh();
@@ -210,7 +213,12 @@ export class SessionView {
       }
       this.model.done.add(task.id);
     } catch (error) {
-      this.#reportError(error);
+      if (error.code === "session-ended" && this.model.done.has(task.id)) {
+        // The other device's confirmation was the session's last: it ended meanwhile.
+        this.app.toast("Already confirmed on another device", "info");
+      } else {
+        this.#reportError(error);
+      }
     } finally {
       this.pending.delete(task.id);
       this.render(true);
