@@ -5,6 +5,7 @@ stores a change in the profile and the page follows it at once."""
 from __future__ import annotations
 
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 from playwright.sync_api import Browser, Page
@@ -168,3 +169,21 @@ def test_a_problem_with_a_reason_makes_the_plan_change_on_the_page(
     assert failed["status"] == "failed"
     assert page.locator(".toast.error").count() == 0
     page.context.close()
+
+
+#: A page script returning the controls under 48 px and the texts under 4.5:1 contrast.
+AUDIT = (Path(__file__).parent / "audit.js").read_text(encoding="utf-8")
+
+
+def test_targets_are_large_and_texts_readable_on_a_tablet_and_a_phone(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    for viewport in (TABLET, PHONE):
+        page = first_task(browser, web_cell, "anna", viewport=viewport)
+        page.wait_for_selector(".robot-panel h2")
+        found = page.evaluate(AUDIT)
+        assert found == {"small": [], "weak": []}, found
+        # Nothing is wider than the screen (no sideways scrolling on a phone).
+        assert page.evaluate("document.documentElement.scrollWidth") <= viewport["width"]
+        page.context.close()
+        stop_sessions(web_cell)
