@@ -44,6 +44,7 @@ def ends_sessions(web_cell: Cell) -> Iterator[None]:
     stop_sessions(web_cell)
 
 
+@pytest.mark.slow  # two sessions, one after the other
 def test_novice_and_expert_see_different_instructions_for_the_same_task(
     browser: Browser, web_cell: Cell, ends_sessions: None
 ) -> None:
@@ -72,21 +73,16 @@ def test_novice_and_expert_see_different_instructions_for_the_same_task(
 def test_the_left_handed_experts_buttons_are_on_the_left(
     browser: Browser, web_cell: Cell, ends_sessions: None
 ) -> None:
+    page = first_task(browser, web_cell, "carla", viewport=TABLET)
+    assert page.get_attribute("html", "data-hand") == "left"
     for viewport in (TABLET, PHONE):
-        page = first_task(browser, web_cell, "carla", viewport=viewport)
-        assert page.get_attribute("html", "data-hand") == "left"
-        middle = viewport["width"] / 2
-        assert centre_x(page, "button.done") < middle
+        page.set_viewport_size(viewport)  # type: ignore[arg-type]
+        page.locator("button.done").scroll_into_view_if_needed()
+        assert centre_x(page, "button.done") < viewport["width"] / 2
         box = page.locator("button.done").bounding_box()
         assert box is not None and box["height"] >= 48 and box["width"] >= 48
-        if viewport is PHONE:
-            page.locator("button.done").scroll_into_view_if_needed()
-            screenshot(page, "phone-expert")
-        page.context.close()
-        stop_sessions(web_cell)
-    right_handed = first_task(browser, web_cell, "anna", viewport=TABLET)
-    assert centre_x(right_handed, "button.done") > TABLET["width"] / 2
-    right_handed.context.close()
+    screenshot(page, "phone-expert")
+    page.context.close()
 
 
 def test_the_customization_panel_stores_preferences_in_the_profile(
@@ -95,6 +91,7 @@ def test_the_customization_panel_stores_preferences_in_the_profile(
     anna = web_cell.login("anna")
     page = first_task(browser, web_cell, "anna", viewport=TABLET)
     assert page.get_attribute(".instructions", "data-detail") == "extended"
+    assert centre_x(page, "button.done") > TABLET["width"] / 2  # right-handed: on the right
     page.click("button:has-text('Settings')")
     page.wait_for_selector("dialog.settings-dialog[open]")
     screenshot(page, "settings", selector="dialog.settings-dialog")
@@ -115,7 +112,7 @@ def test_the_customization_panel_stores_preferences_in_the_profile(
     page.keyboard.press("Escape")
     page.wait_for_selector("dialog.settings-dialog", state="detached")
     assert page.get_attribute(".instructions", "data-detail") == "plain"
-    assert centre_x(page, "button.done") < TABLET["width"] / 2
+    assert centre_x(page, "button.done") < TABLET["width"] / 2  # now on the left
     assert page.get_attribute("html", "data-text-size") == "x-large"
 
     # A reload (or another device) starts from the stored profile.
@@ -178,12 +175,12 @@ AUDIT = (Path(__file__).parent / "audit.js").read_text(encoding="utf-8")
 def test_targets_are_large_and_texts_readable_on_a_tablet_and_a_phone(
     browser: Browser, web_cell: Cell, ends_sessions: None
 ) -> None:
+    page = first_task(browser, web_cell, "anna", viewport=TABLET)
     for viewport in (TABLET, PHONE):
-        page = first_task(browser, web_cell, "anna", viewport=viewport)
+        page.set_viewport_size(viewport)  # type: ignore[arg-type]
         page.wait_for_selector(".robot-panel h2")
         found = page.evaluate(AUDIT)
-        assert found == {"small": [], "weak": []}, found
+        assert found == {"small": [], "weak": []}, (viewport, found)
         # Nothing is wider than the screen (no sideways scrolling on a phone).
         assert page.evaluate("document.documentElement.scrollWidth") <= viewport["width"]
-        page.context.close()
-        stop_sessions(web_cell)
+    page.context.close()

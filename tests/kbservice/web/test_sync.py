@@ -59,6 +59,7 @@ def left_at(page: Page, task: str, *, timeout_ms: float = 10_000) -> float:
     return float(value)
 
 
+@pytest.mark.slow
 def test_two_devices_stay_in_sync_and_a_double_confirmation_counts_once(
     browser: Browser, web_cell: Cell, ends_sessions: None
 ) -> None:

@@ -36,11 +36,13 @@ export function settingsDialog(app, { languages }) {
     }
   };
   const langs = [...new Set([...languages, prefs.language])];
+  const label = (code) => `${LANGUAGE_NAMES[code] || code}${languages.includes(code) ? ""
+    : " (no instructions yet: English is shown)"}`;
   const audio = h("input", { id: "pref-audio", type: "checkbox", checked: prefs.audio,
     onchange: () => save({ audio: audio.checked }) });
   const language = h("select", { id: "pref-language", onchange: () => save({ language:
     language.value }) }, langs.map((code) => h("option", { value: code, selected:
-    code === prefs.language }, LANGUAGE_NAMES[code] || code)));
+    code === prefs.language }, label(code))));
   const dialog = h("dialog", { class: "settings-dialog", "aria-labelledby": "settings-title" },
     h("h2", { id: "settings-title" }, "Settings"),
     radios("instruction_detail", "Instructions", [["plain", "One line"],
