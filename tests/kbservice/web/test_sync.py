@@ -4,6 +4,7 @@ and a device whose event stream drops reconnects and catches up without a gap.""
 
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Iterator
 from datetime import datetime
@@ -16,6 +17,7 @@ from tests.kbservice.support import Cell
 from tests.kbservice.web.support import (
     device,
     log_in,
+    screenshot,
     start_batch,
     stop_sessions,
     wait_for_task,
@@ -182,3 +184,40 @@ def log_in_on(page: Page, cell: Cell, username: str) -> Page:
     page.click("form.login button[type=submit]")
     page.wait_for_selector(".goal-screen, .session", timeout=20_000)
     return page
+
+
+def test_a_robot_stopped_by_safety_is_shown_with_its_speed(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    """The stand-in never comes near the worker, so this test plays speed-and-separation
+    monitoring on the wire: it turns the robot's "working" reports into "stopped" at 0 %."""
+
+    def monitor(socket: WebSocketRoute) -> None:
+        server = socket.connect_to_server()
+
+        def relay(message: str | bytes) -> None:
+            event = json.loads(message)
+            if event.get("kind") == "robot_status" and event["data"]["activity"] == "working":
+                event["data"] |= {"activity": "stopped", "speed_override": 0.0}
+            socket.send(json.dumps(event))
+
+        server.on_message(relay)
+
+    context = device(browser)
+    try:
+        page = context.new_page()
+        page.route_web_socket("**/api/sessions/*/events*", monitor)
+        page.page_errors = []  # type: ignore[attr-defined]
+        page = log_in_on(page, web_cell, "anna")  # her profile: detailed robot information
+        start_batch(page, "1121", 1)
+        deadline = time.monotonic() + 60
+        while page.get_attribute(".robot-panel", "data-activity") != "stopped":
+            assert time.monotonic() < deadline, "the robot never showed as stopped"
+            if page.locator("button.done:enabled").count():
+                page.click("button.done")  # the worker's tasks before the robot's
+            page.wait_for_timeout(25)
+        assert "Stopped by safety" in page.inner_text("[data-testid=robot-status]")
+        assert page.get_attribute(".meter", "aria-valuenow") == "0"
+        screenshot(page, "robot-stopped")
+    finally:
+        context.close()

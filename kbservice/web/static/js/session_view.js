@@ -14,6 +14,9 @@ import { settingsDialog } from "./settings.js";
 import { VoiceCommands, voiceSupported } from "./voice.js";
 
 const UPCOMING_SHOWN = 6;
+const ROBOT_ONLY = new Set(["robot_status", "task_progress", "trajectory_planned"]);
+/** Below this speed override the robot is shown as slowed down for the worker's safety. */
+const FULL_SPEED = 0.99;
 const STATUS_TEXT = {
   planning: "Planning…",
   running: "Running",
@@ -122,7 +125,8 @@ export class SessionView {
     }
     document.body.dataset.lastSeq = String(event.seq);
     this.render();
-    this.refresh();
+    // The robot's own reports change nothing in the session's tasks: no need to ask again.
+    if (!ROBOT_ONLY.has(event.kind)) this.refresh();
   }
 
   onConnection(state) {
@@ -156,9 +160,14 @@ export class SessionView {
   }
 
   // A detail fetched just before an event was applied may still list a task that ended.
+  // Its upcoming tasks may still list a token just dispatched.
   #withoutClosed(detail) {
     const done = this.model.done;
-    return { ...detail, current: detail.current.filter((t) => !done.has(t.id)) };
+    const current = detail.current.filter((t) => !done.has(t.id));
+    const version = detail.plan_version;
+    const dispatched = new Set([...this.model.dispatched.values()]
+      .filter((d) => d.plan_version === version).map((d) => d.token));
+    return { ...detail, current, upcoming: detail.upcoming.filter((u) => !dispatched.has(u.token)) };
   }
 
   #loadFunctions(detail) {
@@ -460,7 +469,7 @@ export class SessionView {
     if (!this.#changed("robot", signature)) return;
     const text = {
       idle: "Idle",
-      busy: "Starting its task",
+      busy: "Preparing its motion",
       moving: place ? `Moving to ${place}` : "Moving",
       working: place ? `Working at ${place}` : "Working",
       stopped: "Stopped by safety: you are close",
@@ -471,6 +480,8 @@ export class SessionView {
       h("h2", {}, "Robot"),
       h("p", { class: `robot-status ${activity}`, "data-testid": "robot-status",
         role: "status" }, text),
+      activity === "moving" && robot.speed < FULL_SPEED
+        ? h("p", { class: "slowed" }, "Slowed down for safety (someone is near)") : null,
       level === "minimal" ? null : h("div", { class: "speed", "data-testid": "speed" },
         h("span", {}, "Speed "),
         h("span", { class: "meter", role: "meter", "aria-valuemin": 0, "aria-valuemax": 100,
