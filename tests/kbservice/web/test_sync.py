@@ -221,3 +221,23 @@ def test_a_robot_stopped_by_safety_is_shown_with_its_speed(
         screenshot(page, "robot-stopped")
     finally:
         context.close()
+
+
+@pytest.mark.slow
+def test_a_supervisor_follows_the_running_session(
+    browser: Browser, web_cell: Cell, ends_sessions: None
+) -> None:
+    worker, supervisor = device(browser), device(browser)
+    try:
+        anna = log_in(worker, web_cell, "anna")
+        start_batch(anna, "1121", 1)
+        task = wait_for_task(anna)
+        follower = log_in(supervisor, web_cell, "supervisor")
+        follower.wait_for_selector(f'.task-panel[data-task-id="{task}"]')
+        assert "Anna" in follower.inner_text(".gantt-panel")  # the worker's row of the plan
+        follower.evaluate(WATCH_TASK_PANEL)
+        anna.click("button.done")
+        assert left_at(follower, task) > 0
+    finally:
+        worker.close()
+        supervisor.close()
