@@ -162,8 +162,18 @@ def test_a_problem_with_a_reason_makes_the_plan_change_on_the_page(
     page.wait_for_selector(".toast:has-text('Reported')")
     page.wait_for_selector("[data-testid=session-status]:has-text('plan v2')", timeout=30_000)
     page.wait_for_selector(".gantt-panel:has-text('1 replan')")
-    failed = web_cell.client.get(f"/api/tasks/{task}", headers=web_cell.login("bruno")).json()
+    bruno = web_cell.login("bruno")
+    failed = web_cell.client.get(f"/api/tasks/{task}", headers=bruno).json()
     assert failed["status"] == "failed"
+    # The session's current tasks are the new plan's or ones it kept running: the tasks the
+    # replan withdrew are no longer asked for (the page shows `current`).
+    session = failed["session"]
+    history = web_cell.client.get(f"/api/sessions/{session}/history", headers=bruno).json()
+    replan = next(e for e in history if e["kind"] == "replanned")
+    kept = set(replan["data"]["kept_running"])
+    detail = web_cell.client.get(f"/api/sessions/{session}", headers=bruno).json()
+    for current in detail["current"]:
+        assert current["plan_version"] >= 2 or current["id"].split(".", 1)[1] in kept
     assert page.locator(".toast.error").count() == 0
     page.context.close()
 
