@@ -83,4 +83,5 @@ def screenshot(page: Page, name: str, *, selector: str | None = None) -> None:
     if selector:
         page.locator(selector).screenshot(path=str(path), animations="disabled")
     else:
+        page.evaluate("window.scrollTo(0, 0)")  # clicks scroll; a screen is shown from its top
         page.screenshot(path=str(path), animations="disabled")

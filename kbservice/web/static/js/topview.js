@@ -67,8 +67,9 @@ export function topView(station, { highlight = [], robotAt = null, path = null, 
     const kind = o.classes.includes("LinearTrack") ? "track" : "object";
     svg.append(box(o.pose, o.size, { class: kind }, s("title", { text: o.name })));
     if (kind === "track") {
-      svg.append(s("text", { x: X(o.pose.x), y: Y(o.pose.y), class: "object-label",
-        "dominant-baseline": "middle", "text-anchor": "middle", text: "robot track" }));
+      // At the track's end: the robot's path usually starts over its middle.
+      svg.append(s("text", { x: X(o.pose.x - o.size.x / 2 + 0.05), y: Y(o.pose.y),
+        class: "object-label", "dominant-baseline": "middle", text: "robot track" }));
     }
   }
   const wanted = new Set(highlight);
