@@ -12,6 +12,17 @@ fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check --upgrade pip >/dev/null 2>&1 || true
 if [ "${1:-}" = "--test" ]; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+  # The worker interface's browser tests drive Debian's Chromium (no `playwright install`:
+  # that downloads a browser from the network at test time).
+  if [ ! -x /usr/bin/chromium ]; then
+    if [ "$(id -u)" = "0" ]; then SUDO=""; else SUDO="sudo"; fi
+    if command -v apt-get >/dev/null 2>&1; then
+      $SUDO apt-get update -qq && $SUDO apt-get install -y -qq chromium \
+        || echo "note: could not install chromium; the browser tests will be skipped." >&2
+    else
+      echo "note: no apt-get; install Chromium at /usr/bin/chromium for the browser tests." >&2
+    fi
+  fi
 else
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -e .
 fi
