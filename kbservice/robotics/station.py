@@ -37,6 +37,11 @@ _LOG = logging.getLogger(__name__)
 
 #: The station's control rate (Hz).
 CONTROL_RATE_HZ = 125.0
+#: How long the robot waits, paused by speed-and-separation monitoring, for the worker to step
+#: back before it gives the task up (s): longer than a worker's task at the next position, so a
+#: robot held up by her resumes when she is done instead of failing the task (the executive
+#: is told it is stopped, not stuck).
+MAX_WAIT_FOR_WORKER_S = 240.0
 #: How long to wait for the robot process to answer one task (wall seconds) before calling it hung.
 TASK_TIMEOUT_S = 300.0
 
@@ -188,7 +193,11 @@ class RobotProcess:
         # faster than real time, enough to stay ahead of a live session's accelerated clock.
         settings = settings or ExecutorSettings(
             use_worker_process=False,
-            control=ControlSettings(rate_hz=CONTROL_RATE_HZ, tick_budget_s=1.0 / CONTROL_RATE_HZ),
+            control=ControlSettings(
+                rate_hz=CONTROL_RATE_HZ,
+                tick_budget_s=1.0 / CONTROL_RATE_HZ,
+                max_wait_s=MAX_WAIT_FOR_WORKER_S,
+            ),
         )
         context = multiprocessing.get_context("spawn")
         self._stop = context.Event()
