@@ -30,9 +30,13 @@ TIME_SCALE = 20.0
 IMAGES = Path(__file__).resolve().parents[3] / "docs" / "images"
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def browser() -> Iterator[object]:
-    """Return a headless Chromium (a fresh temporary profile; no `playwright install`)."""
+    """Return a headless Chromium (a fresh temporary profile; no `playwright install`).
+
+    Per module, not per session: Playwright's sync API runs an event loop in the main thread
+    while it is open, and a later test's `asyncio.run()` would find it running.
+    """
     if not CHROMIUM.exists():
         pytest.skip(
             f"no Chromium at {CHROMIUM}: install it (apt-get install -y chromium, or "
