@@ -35,6 +35,9 @@ from robot.scene.avatar import avatar_motion_for
 
 _LOG = logging.getLogger(__name__)
 
+#: How often an unchanged status is reported again (s): the executive then knows a robot held
+#: by the worker's presence is alive (late, not stuck).
+STATUS_HEARTBEAT_S = 5.0
 #: The station's control rate (Hz).
 CONTROL_RATE_HZ = 125.0
 #: How long the robot waits, paused by speed-and-separation monitoring, for the worker to step
@@ -475,10 +478,17 @@ class StationRobotPort:
             location = self._iri_of(step.location)
             activity = RobotActivity.MOVING if step.moving else RobotActivity.WORKING
             changes = step.override_changes or ((0.0, 1.0),)
-            for delay, override in changes:
+            ends = [*(t for t, _ in changes[1:]), step.duration_s]
+            for (delay, override), until in zip(changes, ends, strict=True):
                 state = RobotActivity.STOPPED if override <= 0.0 else activity
                 report = _Status(task_id, state, location, override, step.name)
-                self._schedule(offset + delay, partial(self._report_status, feedback, report))
+                # a robot's controller reports its state continuously: repeat a long-held one
+                at = delay
+                while True:
+                    self._schedule(offset + at, partial(self._report_status, feedback, report))
+                    at += STATUS_HEARTBEAT_S
+                    if at >= until:
+                        break
             offset += step.duration_s
 
     def _report_status(self, feedback: RobotFeedback, status: _Status) -> None:
