@@ -274,8 +274,15 @@ class _Builder:
             return token.value
         lower: int
         upper: int | None
+        original = self.index.original_value(token.component, token.value)
         if overrun or (upper_bound is not None and elapsed > upper_bound):
-            base = upper_bound or value.duration.lower or 1
+            # each extension is a share of the task's own bound, not of the last extension
+            # (halving it every time would end a task held up for a while in a burst of repairs)
+            sv_values = self.index.domain.state_variable(token.component)
+            own = (
+                sv_values.value(original).duration.upper if sv_values.has_value(original) else None
+            )
+            base = own or upper_bound or value.duration.lower or 1
             lower, upper = 0, max(1, math.ceil(self.overrun_extension * base))
         else:
             lower = max(0, math.floor(value.duration.lower - elapsed + _EPS))
@@ -286,7 +293,6 @@ class _Builder:
         nominal_i = max(lower, round(nominal))
         if upper is not None:
             nominal_i = min(nominal_i, upper)
-        original = self.index.original_value(token.component, token.value)
         name = self.derive_name(original, "rest")
         sv = self.index.domain.state_variable(token.component)
         self.add_value(
