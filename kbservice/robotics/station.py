@@ -31,13 +31,15 @@ from planner.executive.ports import (
     RobotTaskRequest,
 )
 from robot.scene import layout as rl
-from robot.scene.avatar import avatar_motion_for
+from robot.scene.avatar import AvatarKeyframe, AvatarPath, AvatarPose, avatar_motion_for
 
 _LOG = logging.getLogger(__name__)
 
 #: How often an unchanged status is reported again (s): the executive then knows a robot held
 #: by the worker's presence is alive (late, not stuck).
 STATUS_HEARTBEAT_S = 5.0
+#: How far the worker steps back from her lane between tasks (m), to read the next instruction.
+STEP_BACK_M = 0.8
 #: The station's control rate (Hz).
 CONTROL_RATE_HZ = 125.0
 #: How long the robot waits, paused by speed-and-separation monitoring, for the worker to step
@@ -100,6 +102,13 @@ class StationLog:
         return sum(s.safety_stops for _, s in self.executed)
 
 
+def _on_clock(path: AvatarPath | None, clock_s: float) -> AvatarPath | None:
+    """Return `path` (times from the request) on the robot simulation's own clock."""
+    if path is None:
+        return None
+    return AvatarPath(tuple(AvatarKeyframe(k.t + clock_s, k.pose) for k in path.keyframes))
+
+
 def _serve(
     connection: multiprocessing.connection.Connection,
     layout: rl.StationLayout,
@@ -134,7 +143,7 @@ def _serve(
             elif kind == "set_tight":
                 executor.set_tight(message[1], message[2])
             elif kind == "execute":
-                task, worker_path = message[1], message[2]
+                task, worker_path = message[1], _on_clock(message[2], executor.clock_s)
                 try:
                     result = executor.execute(task, worker_path=worker_path)
                 except Exception as error:
@@ -314,6 +323,8 @@ class StationRobotPort:
         self._schedule = schedule
         self._process = process or RobotProcess(catalog.layout)
         self._worker: tuple[rl.HumanTask, float] | None = None
+        self._worker_x: float | None = None  # where along her lane she was last (m)
+        self._unmodelled = False  # doing a function the robot's world does not model
         self._cancelled: set[str] = set()
         self._halted = False
         # A live cell must not hold the executive while the robot plans and simulates a task
@@ -384,6 +395,7 @@ class StationRobotPort:
     def worker_started(self, function: str | None, expected_s: float) -> None:
         """Tell the robot the worker began a function (the avatar follows it for SSM)."""
         operation = self.catalog.operations.get(function or "")
+        self._unmodelled = operation is None
         if operation is None:
             self._worker = None
             return
@@ -400,6 +412,7 @@ class StationRobotPort:
     def worker_completed(self, function: str | None) -> None:
         """Apply what the worker's function changed in the station (pieces, pallets, nuts)."""
         self._worker = None
+        self._unmodelled = False
         operation = self.catalog.operations.get(function or "")
         if operation is None:
             return
@@ -459,14 +472,33 @@ class StationRobotPort:
             return False
         return True
 
-    def _worker_path(self) -> Any:
+    def _worker_path(self) -> AvatarPath | None:
+        """Return where the worker will be during the next robot task, from its request on
+        (t = 0; the robot process shifts it onto its own clock).
+
+        At work: her task's walk, reach and work from when she started, then a step back from
+        the table when it is expected to end (she reads her next instruction). Between tasks:
+        stepped back. Doing something the robot's world does not model: no prediction (she
+        stays where she was last seen).
+        """
+        lane = self.catalog.layout.worker_lane
+        back_y = lane.y + STEP_BACK_M
         if self._worker is None:
-            return None
-        task, _ = self._worker
+            if self._unmodelled:
+                return None
+            x = self._worker_x if self._worker_x is not None else (lane.x_min + lane.x_max) / 2
+            return AvatarPath((AvatarKeyframe(0.0, AvatarPose(x=x, y=back_y)),))
+        task, started = self._worker
         try:
-            return avatar_motion_for(task, self.catalog.layout)
+            path = avatar_motion_for(task, self.catalog.layout, start_time=started - self._now())
         except Exception:
             return None
+        last = path.keyframes[-1]
+        self._worker_x = last.pose.x
+        away = AvatarKeyframe(
+            last.t + STEP_BACK_M / lane.walking_speed, AvatarPose(x=last.pose.x, y=back_y)
+        )
+        return AvatarPath((*path.keyframes, away))
 
     def _schedule_statuses(
         self, task_id: str, feedback: RobotFeedback, start: float, summary: TaskSummary
