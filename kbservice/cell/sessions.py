@@ -561,11 +561,13 @@ def _checked(result: Any, station: Any) -> dict[str, Any]:
         data.update(executed_valid=None, violations=[])  # a stopped shift's rest never ran
     if station is not None:
         separation = station.log.min_separation_m
+        moving = station.log.min_separation_moving_m
         data["robot"] = {
             "kind": "station",
             "tasks": len(station.log.executed),
             "safety_stops": station.log.safety_stops,
             "min_separation_m": None if math.isinf(separation) else round(separation, 4),
+            "min_separation_moving_m": None if math.isinf(moving) else round(moving, 4),
         }
     return data
 

@@ -100,6 +100,7 @@ class ShiftReport:
     robot: str = "standin"
     safety_stops: int | None = None
     min_separation_m: float | None = None
+    min_separation_moving_m: float | None = None  # while the robot moved
     tasks: tuple[TaskRecord, ...] = ()
     timelines: tuple[BatchTimeline, ...] = ()
 
@@ -155,6 +156,9 @@ class ShiftReport:
             "min_separation_m": None
             if self.min_separation_m is None
             else round(self.min_separation_m, 4),
+            "min_separation_moving_m": None
+            if self.min_separation_moving_m is None
+            else round(self.min_separation_moving_m, 4),
             "tasks_completed": sum(t.outcome == "completed" for t in self.tasks),
             "executed_valid": self.executed_valid,
         }
@@ -528,6 +532,9 @@ def simulate_shift(
         min_separation_m=None
         if station is None or math.isinf(station.min_separation_m)
         else station.min_separation_m,
+        min_separation_moving_m=None
+        if station is None or math.isinf(station.min_separation_moving_m)
+        else station.min_separation_moving_m,
         tasks=tuple(t for r in runs for t in r.tasks),
         timelines=tuple(r.timeline for r in runs),
     )
@@ -713,12 +720,14 @@ def _text(report: ShiftReport) -> str:
         )
     lines.append(error)
     if report.robot == "station":
-        separation = (
-            "never near" if report.min_separation_m is None else f"{report.min_separation_m:.3f} m"
-        )
+
+        def metres(value: float | None) -> str:
+            return "never near" if value is None else f"{value:.3f} m"
+
         lines.append(
-            f"  robot (PyBullet)  {report.safety_stops or 0:9d} safety stops, "
-            f"minimum separation {separation}"
+            f"  robot (PyBullet)  {report.safety_stops or 0:9d} safety stops, minimum separation "
+            f"{metres(report.min_separation_moving_m)} while moving "
+            f"({metres(report.min_separation_m)} at rest too)"
         )
     lines.append(
         "  executed timeline "

@@ -71,6 +71,7 @@ class TaskSummary:
     safety_stops: int
     overruns: int
     planning_time_s: float
+    min_separation_moving_m: float = float("inf")  # while the robot moved
     steps: tuple[StepSummary, ...] = ()
 
 
@@ -95,6 +96,11 @@ class StationLog:
     def min_separation_m(self) -> float:
         """Return the smallest robot–worker separation seen (metres; inf if never near)."""
         return min((s.min_separation_m for _, s in self.executed), default=float("inf"))
+
+    @property
+    def min_separation_moving_m(self) -> float:
+        """Return the smallest separation while the robot moved (metres; inf if never near)."""
+        return min((s.min_separation_moving_m for _, s in self.executed), default=float("inf"))
 
     @property
     def safety_stops(self) -> int:
@@ -173,6 +179,7 @@ def _serve(
                         safety_stops=int(result.safety_stops),
                         overruns=int(result.overruns),
                         planning_time_s=float(result.planning_time_s),
+                        min_separation_moving_m=float(result.min_separation_moving_m),
                         steps=tuple(
                             StepSummary(
                                 s.name,
@@ -490,7 +497,11 @@ class StationRobotPort:
             return AvatarPath((AvatarKeyframe(0.0, AvatarPose(x=x, y=back_y)),))
         task, started = self._worker
         try:
-            path = avatar_motion_for(task, self.catalog.layout, start_time=started - self._now())
+            # she walks there from where she stepped back after her last task
+            start = None if self._worker_x is None else AvatarPose(x=self._worker_x, y=back_y)
+            path = avatar_motion_for(
+                task, self.catalog.layout, start=start, start_time=started - self._now()
+            )
         except Exception:
             return None
         last = path.keyframes[-1]

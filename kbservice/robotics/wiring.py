@@ -112,6 +112,11 @@ class StationShift:
         return min((log.min_separation_m for log in self.logs), default=float("inf"))
 
     @property
+    def min_separation_moving_m(self) -> float:
+        """Return the smallest separation while the robot moved (metres; inf if never near)."""
+        return min((log.min_separation_moving_m for log in self.logs), default=float("inf"))
+
+    @property
     def safety_stops(self) -> int:
         """Return the shift's speed-and-separation stops."""
         return sum(log.safety_stops for log in self.logs)

@@ -94,6 +94,8 @@ class ExecutionReport:
     mean_tick_s: float = 0.0  # the mean tick compute (CPU) time
     # (s from the start, override) whenever the override moved by OVERRIDE_REPORT_STEP or
     # stopped or resumed: what the worker's display shows, without a sample per tick
+    # the least separation measured while the robot was moving (m): what SSM must keep above C
+    min_separation_moving_m: float = math.inf
     override_changes: tuple[tuple[float, float], ...] = ()
 
     @property
@@ -151,6 +153,7 @@ class ControlLoop:
         ticks = overruns = stops = worker_contacts = 0
         stopped_time = override_sum = max_tick = tick_sum = 0.0
         min_separation = math.inf
+        min_moving = math.inf  # … while the robot moved (the worker may walk up to it at rest)
         previous_override = self._last_override
         overran = False
         tcp: list[FloatArray] = []
@@ -180,6 +183,8 @@ class ControlLoop:
                         measurements.append(held)
                     closest = min(m.distance_m for m in measurements)
                     min_separation = min(min_separation, closest)
+                    if previous_override > 0.0 and np.any(qd):  # the robot was moving
+                        min_moving = min(min_moving, closest)
                     if closest <= 0.0:
                         worker_contacts += 1
                 # No measurement (worker unobserved) reaches the monitor as None: a stop.
@@ -235,6 +240,7 @@ class ControlLoop:
             ticks=ticks,
             overruns=overruns,
             min_separation_m=min_separation,
+            min_separation_moving_m=min_moving,
             safety_stops=stops,
             stopped_time_s=stopped_time,
             mean_override=override_sum / ticks if ticks else 0.0,

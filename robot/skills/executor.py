@@ -602,6 +602,7 @@ class RobotExecutor:
             trajectory=np.vstack(telemetry.tcp) if telemetry.tcp else np.empty((0, 3)),
             planned_paths=tuple(telemetry.planned),
             min_separation_m=telemetry.min_separation,
+            min_separation_moving_m=telemetry.min_separation_moving,
             safety_stops=telemetry.safety_stops,
             overruns=telemetry.overruns,
             collisions=telemetry.collisions,

@@ -46,6 +46,7 @@ class Telemetry:
     tcp: list[FloatArray] = field(default_factory=list)
     planned: list[FloatArray] = field(default_factory=list)
     min_separation: float = math.inf
+    min_separation_moving: float = math.inf
     safety_stops: int = 0
     overruns: int = 0
     collisions: tuple[Contact, ...] = ()
@@ -221,6 +222,9 @@ class MotionRunner:
         self.planning_world.set_configuration(report.final_configuration)
         telemetry.tcp.append(report.tcp_path)
         telemetry.min_separation = min(telemetry.min_separation, report.min_separation_m)
+        telemetry.min_separation_moving = min(
+            telemetry.min_separation_moving, report.min_separation_moving_m
+        )
         telemetry.safety_stops += report.safety_stops
         telemetry.overruns += report.overruns
         code = {

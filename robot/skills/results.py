@@ -56,6 +56,7 @@ class RobotTaskResult:
     trajectory: FloatArray = field(default_factory=lambda: np.empty((0, 3)))  # executed TCP (M, 3)
     planned_paths: tuple[FloatArray, ...] = ()  # each planned move's TCP path (K, 3)
     min_separation_m: float = math.inf
+    min_separation_moving_m: float = math.inf  # while the robot moved
     safety_stops: int = 0
     overruns: int = 0
     collisions: tuple[Contact, ...] = ()

@@ -55,7 +55,8 @@ def test_a_session_with_the_pybullet_robot_finishes_and_reports_what_the_robot_d
     (checked,) = [e["data"] for e in records if e["kind"] == "execution_checked"]
     assert checked["executed_valid"] is True, checked["violations"]
     assert checked["robot"]["tasks"] >= len(robot_done)
-    separation = checked["robot"]["min_separation_m"]
+    # while the robot moved, SSM kept her farther than C (she may walk up to it at rest)
+    separation = checked["robot"]["min_separation_moving_m"]
     assert separation is None or separation > INTRUSION_DISTANCE_M
     statuses = [e["data"] for e in records if e["kind"] == "robot_status"]
     assert {s["activity"] for s in statuses} >= {"moving", "working"}

@@ -110,7 +110,8 @@ def test_a_four_pallet_shift_with_the_pybullet_robot_through_the_browser(
         (checked,) = [e["data"] for e in history if e["kind"] == "execution_checked"]
         assert checked["executed_valid"] is True, checked["violations"]
         assert checked["robot"]["tasks"] > 0
-        separation = checked["robot"]["min_separation_m"]
+        # while the robot moved, SSM kept her farther than C (she may walk up to it at rest)
+        separation = checked["robot"]["min_separation_moving_m"]
         assert separation is None or separation > INTRUSION_DISTANCE_M
 
         after = cell.client.get(
