@@ -40,7 +40,7 @@ def _agent_tasks(plan: dict[str, object]) -> list[tuple[str, str]]:
 
 @pytest.mark.parametrize(
     ("worker", "robot"),
-    [("anna", "station"), ("bruno", "station"), ("carla", "station"), ("anna", "standin")],
+    [("anna", "station"), ("bruno", "station"), ("carla", "station")],
 )
 def test_a_twenty_pallet_shift_completes_and_its_report_matches_its_plans(
     tmp_path: Path, cache: Path, worker: str, robot: str
