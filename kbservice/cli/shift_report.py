@@ -104,10 +104,14 @@ class TaskRecorder:
         """Return the records with the robot process's figures on the robot's tasks."""
         from dataclasses import replace
 
-        summaries = dict(log.executed)  # a retried task: its last attempt
+        summaries = dict(log.executed)
+        # a task's figures go on its last record (the one that ended it), not on its overruns
+        last = {r.task_id: i for i, r in enumerate(self.records)}
         out = []
-        for record in self.records:
-            found = summaries.get(record.task_id) if record.agent_kind == "robot" else None
+        for i, record in enumerate(self.records):
+            found = None
+            if record.agent_kind == "robot" and last[record.task_id] == i:
+                found = summaries.get(record.task_id)
             if found is None:
                 out.append(record)
                 continue
@@ -134,6 +138,7 @@ class BatchTimeline:
     planned: Plan
     executed: Plan
     violations: tuple[str, ...]
+    replans: int = 0
 
     @property
     def executed_valid(self) -> bool:
@@ -155,7 +160,14 @@ def batch_timeline(
     if not result.completed:
         violations = ()  # a stopped batch's remainder never ran: nothing to hold it to
     return BatchTimeline(
-        number, tuple(goals), result.final_domain, problem, planned, executed, violations
+        number,
+        tuple(goals),
+        result.final_domain,
+        problem,
+        planned,
+        executed,
+        violations,
+        len(result.replans),
     )
 
 
@@ -198,6 +210,7 @@ def write_report(
                 "plan": f"plan-{t.number + 1}.json",
                 "executed": f"executed-{t.number + 1}.json",
                 "executed_valid": t.executed_valid,
+                "replans": t.replans,
                 "violations": list(t.violations),
             }
             for t in timelines

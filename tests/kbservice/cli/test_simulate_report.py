@@ -40,7 +40,9 @@ def _agent_tasks(plan: dict[str, object]) -> list[tuple[str, str]]:
 
 @pytest.mark.parametrize(
     ("worker", "robot"),
-    [("anna", "station"), ("bruno", "station"), ("carla", "station")],
+    # the novice, whom the robot helps most, with the PyBullet station (a minute and more of
+    # physics); the others with the stand-in, which checks the same report in seconds
+    [("anna", "station"), ("bruno", "standin"), ("carla", "standin")],
 )
 def test_a_twenty_pallet_shift_completes_and_its_report_matches_its_plans(
     tmp_path: Path, cache: Path, worker: str, robot: str
@@ -84,7 +86,7 @@ def test_a_twenty_pallet_shift_completes_and_its_report_matches_its_plans(
         # batch, the tasks done are exactly the ones planned, once each
         remaining = Counter(_agent_tasks(executed))
         assert not remaining - Counter(completed)
-        if not any(t["outcome"].startswith("failed") for t in mine):
+        if batch["replans"] == 0:
             planned = json.loads((report_dir / batch["plan"]).read_text(encoding="utf-8"))
             assert completed == sorted(_agent_tasks(planned))
         for task in mine:
