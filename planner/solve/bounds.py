@@ -13,8 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import NegativeCycleError, shortest_path
 
 from planner.solve.expansion import Alternative, Candidate
 from planner.solve.relations import Point, Role, distances
@@ -33,13 +31,16 @@ class DurationBounds:
     alternatives: dict[tuple[int, int], int]
 
 
-def _rule_bounds(
+def rule_matrix(
     trigger: Candidate,
     alternative: Alternative,
     least: list[int],
     most: list[int],
-) -> dict[int, int] | None:
-    """Return the least duration of each token of the rule instance; None if inconsistent."""
+) -> tuple[dict[int, int], np.ndarray] | None:
+    """Return the rule instance's points (2·slot start, 2·slot+1 end) and shortest distances.
+
+    `matrix[u, v]` is the largest `t[v] − t[u]` the instance allows; None if it is inconsistent.
+    """
     members = [trigger.index, *alternative.children.values()]
     slot = {index: i for i, index in enumerate(dict.fromkeys(members))}
     size = 2 * len(slot)
@@ -65,14 +66,38 @@ def _rule_bounds(
             if d.upper is not None:
                 add(x, y, d.upper)
             add(y, x, -d.lower)
-    rows = np.array([u for u, _ in edges], dtype=np.int64)
-    cols = np.array([v for _, v in edges], dtype=np.int64)
-    weights = np.array(list(edges.values()), dtype=np.float64)
-    graph = csr_matrix((weights, (rows, cols)), shape=(size, size))
-    try:
-        matrix = shortest_path(graph, method="J", directed=True)
-    except NegativeCycleError:
+    matrix = shortest_distances(size, edges)
+    return None if matrix is None else (slot, matrix)
+
+
+def shortest_distances(size: int, edges: dict[tuple[int, int], int]) -> np.ndarray | None:
+    """Return all-pairs shortest distances of a small graph (None: a negative cycle).
+
+    Floyd–Warshall on a dense matrix: the rule instances have a few dozen points, where this is
+    much faster than a sparse solver's setup.
+    """
+    d = np.full((size, size), np.inf)
+    np.fill_diagonal(d, 0.0)
+    for (u, v), weight in edges.items():
+        d[u, v] = min(d[u, v], weight)
+    for k in range(size):
+        np.minimum(d, d[:, k : k + 1] + d[k : k + 1, :], out=d)
+    if (np.diagonal(d) < 0).any():
         return None
+    return d
+
+
+def _rule_bounds(
+    trigger: Candidate,
+    alternative: Alternative,
+    least: list[int],
+    most: list[int],
+) -> dict[int, int] | None:
+    """Return the least duration of each token of the rule instance; None if inconsistent."""
+    found = rule_matrix(trigger, alternative, least, most)
+    if found is None:
+        return None
+    slot, matrix = found
     return {index: int(-matrix[2 * i + 1, 2 * i]) for index, i in slot.items()}
 
 
@@ -115,3 +140,52 @@ def least_durations(
     for c in candidates:
         visit(c, update_children=True)
     return DurationBounds(least, alternatives)
+
+
+@dataclass(frozen=True, slots=True)
+class Margins:
+    """Per candidate, least times around it in any plan that contains it.
+
+    `head[i]`: from the origin to its start; `tail[i]`: from its end to the makespan (the latest
+    end of a goal or rule token). A timeline's tokens all lie between its smallest head and its
+    smallest tail, which strengthens its load bound (the cobot waits for the first placing and
+    the last finishing is the worker's).
+    """
+
+    head: list[int]
+    tail: list[int]
+
+
+def margins(
+    candidates: list[Candidate], least: list[int], upper: list[int], origin: int
+) -> Margins:
+    """Return each candidate's head and tail, propagated down the rule instances."""
+    head = [0] * len(candidates)
+    tail = [0] * len(candidates)
+    cache: dict[tuple[int, tuple[tuple[int, int], ...]], tuple[dict[int, int], np.ndarray] | None]
+    cache = {}
+    for c in candidates:
+        token = c.problem_token
+        if token is not None:
+            head[c.index] = max(0, token.start.lower - origin)
+    for c in candidates:  # parents come before their children
+        for alternative in c.alternatives:
+            members = list(dict.fromkeys([c.index, *alternative.children.values()]))
+            key = (id(alternative.rule), tuple((least[i], upper[i]) for i in members))
+            if key not in cache:
+                cache[key] = rule_matrix(c, alternative, least, upper)
+            found = cache[key]
+            if found is None:
+                continue
+            matrix = found[1]
+            slot = {index: i for i, index in enumerate(members)}
+            me = slot[c.index]
+            for child in alternative.children.values():
+                i = slot[child]
+                after_start = -matrix[2 * i, 2 * me]  # least t[child.s] − t[c.s]
+                before_end = -matrix[2 * me + 1, 2 * i + 1]  # least t[c.e] − t[child.e]
+                if np.isfinite(after_start):
+                    head[child] = max(head[child], int(head[c.index] + after_start))
+                if np.isfinite(before_end):
+                    tail[child] = max(tail[child], int(tail[c.index] + before_end))
+    return Margins(head, tail)

@@ -104,6 +104,10 @@ def find_hulls(
     agents = {a.component for a in domain.annotations.agents}
     related = {r.source for r in problem.relations} | {r.target for r in problem.relations}
     merge_targets = {t for c in candidates for t in c.merge_targets}
+    by_component: dict[str, list[Candidate]] = {}
+    for candidate in candidates:
+        by_component.setdefault(candidate.component, []).append(candidate)
+    growable: dict[tuple[str, str], bool] = {}
     hulls = []
     for c in candidates:
         value = domain.state_variable(c.component).value(c.value)
@@ -125,8 +129,12 @@ def find_hulls(
             or token.start.lower > domain.origin
         ):
             continue
-        if c.role is TimelineRole.PRIMITIVE and not _gaps_may_grow(c, candidates, gaps, free_facts):
-            continue
+        if c.role is TimelineRole.PRIMITIVE:
+            key = (c.component, c.value)
+            if key not in growable:
+                growable[key] = _gaps_may_grow(c, by_component[c.component], gaps, free_facts)
+            if not growable[key]:
+                continue
         context = _Pushes()
         if c.parent is not None:
             assert c.alternative is not None
@@ -151,18 +159,24 @@ def find_hulls(
 
 
 def _gaps_may_grow(
-    c: Candidate, candidates: list[Candidate], gaps: dict[str, TransitionGaps], free: set[int]
+    c: Candidate, others: list[Candidate], gaps: dict[str, TransitionGaps], free: set[int]
 ) -> bool:
-    """Return whether gaps next to `c` on its unary timeline stay legal when they grow."""
+    """Return whether gaps next to `c` (or any token of its value) may grow on its timeline.
+
+    `others` are the candidates of c's component.
+    """
     table = gaps.get(c.component)
     if table is None:
         return False
-    others = [o for o in candidates if o.component == c.component]
+    checked: set[str] = set()
     for other in others:
-        if other.kind is TokenKind.FACT and other.index in free:
-            continue
         if other.kind is TokenKind.FACT:
+            if other.index in free:
+                continue
             return False
+        if other.value in checked:
+            continue  # the same gap sets as a token already checked
+        checked.add(other.value)
         for before, after in ((other.value, c.value), (c.value, other.value)):
             legal = table.gaps(before, after)
             if legal.empty or legal.intervals[-1][1] < table.span or len(legal.intervals) > 1:

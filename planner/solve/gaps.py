@@ -12,6 +12,7 @@ requiring it between consecutive ones: the solver can post pairwise constraints.
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
@@ -139,6 +140,7 @@ class TransitionGaps:
                 self._predecessors[successor].append(value.name)
         self._reach: dict[str, dict[str, IntervalSet]] = {}
         self._gaps: dict[tuple[str, str], IntervalSet] = {}
+        self._least: dict[str, dict[str, int]] = {}
 
     def _reachable(self, source: str) -> dict[str, IntervalSet]:
         """Return, per value x, the total durations of paths source → … → x (x's included)."""
@@ -192,6 +194,45 @@ class TransitionGaps:
         result = IntervalSet.of(parts).intersect(0, self.span)
         self._gaps[key] = result
         return result
+
+    def least_gap(self, before: str, after: str) -> int | None:
+        """Return the smallest gap legal between the two values (None: no path at all).
+
+        Shortest paths over the values' least durations: much cheaper than `gaps`, and enough
+        to show that two gap tables agree when one of them is already an unbounded interval.
+        """
+        if after in self._values[before].successor_names:
+            return 0
+        least = self._least.get(before)
+        if least is None:
+            least = {}
+            queue = [(self._durations[s][0], s) for s in self._next(before)]
+            heapq.heapify(queue)
+            while queue:
+                total, value = heapq.heappop(queue)
+                if value in least:
+                    continue
+                least[value] = total
+                for successor in self._next(value):
+                    if successor not in least:
+                        heapq.heappush(queue, (total + self._durations[successor][0], successor))
+            self._least[before] = least
+        found = [least[p] for p in self._predecessors[after] if p in least and p in self.fillers]
+        return min(found, default=None)
+
+    def agrees_with(self, other: TransitionGaps, before: str, after: str) -> bool:
+        """Return whether both tables allow the same gaps between the two values.
+
+        `other` must allow at least what this one does (a table with more fillers); when this
+        one already allows every gap from its minimum to the horizon and `other` allows none
+        smaller, they agree without computing `other`'s sets.
+        """
+        mine = self.gaps(before, after)
+        if not mine.empty and mine.is_interval(mine.minimum, self.span):
+            least = other.least_gap(before, after)
+            if least is not None and least >= mine.minimum:
+                return True
+        return mine == other.gaps(before, after)
 
     def fill_path(self, before: str, after: str, gap: int) -> tuple[FillStep, ...]:
         """Return the shortest path of intermediate values whose durations sum to `gap`.

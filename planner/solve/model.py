@@ -17,7 +17,8 @@ from ortools.sat.python import cp_model
 
 from planner.domain.model import AgentKind, Domain, Problem, TimelineRole
 from planner.domain.plan import TokenKind
-from planner.solve.bounds import least_durations
+from planner.solve.aliases import find_aliases
+from planner.solve.bounds import least_durations, margins
 from planner.solve.compaction import find_hulls
 from planner.solve.expansion import Candidate, Expansion
 from planner.solve.gaps import TransitionGaps, clamp_duration, filler_values
@@ -150,6 +151,7 @@ def build_model(
 ) -> PlanningModel:
     """Return the CP-SAT model of `expansion` (see the module docstring)."""
     builder = _Builder(domain, problem, expansion, durations)
+    builder.prepare()
     builder.add_candidates()
     builder.add_merges()
     builder.add_relations()
@@ -216,11 +218,76 @@ class _Builder:
                 lower = upper = min(max(value.expected_duration, lower), upper)
         return lower, upper, start_window, end_window, fixed
 
+    def prepare(self) -> None:
+        """Compute what the variables depend on: bounds, gaps, hulls and shared points."""
+        self.own = [self._own_bounds(c) for c in self.candidates]
+        self.bounds = least_durations(
+            self.candidates, [o[0] for o in self.own], [o[1] for o in self.own]
+        )
+        self.result.least = self.bounds.least
+        self.margins = margins(
+            self.candidates, self.bounds.least, [o[1] for o in self.own], self.origin
+        )
+        for sv in self.domain.state_variables:
+            if sv.role is TimelineRole.PRIMITIVE and any(
+                c.component == sv.component for c in self.candidates
+            ):
+                self.result.gaps[sv.component] = TransitionGaps(
+                    sv, self.span, filler_values(self.domain, self.problem, sv)
+                )
+        for c in self.candidates:
+            if c.role is TimelineRole.PRIMITIVE and c.kind is TokenKind.FACT:
+                token = c.problem_token
+                assert token is not None
+                at_origin = token.start.upper is not None and token.start.upper <= self.origin
+                if at_origin and self._free_end(c):
+                    self.result.free_facts.add(c.index)
+        self.hulls = find_hulls(
+            self.domain,
+            self.problem,
+            self.candidates,
+            least=self.result.least,
+            gaps=self.result.gaps,
+            free_facts=self.result.free_facts,
+            span=self.span,
+        )
+        self.aliases = find_aliases(
+            self.candidates,
+            self.hulls,
+            least=self.result.least,
+            most=[o[1] for o in self.own],
+        )
+
+    def _point_domain(self, representative: int, *, start: bool) -> tuple[int, int]:
+        """Return the hull of the windows of the candidates sharing one point variable."""
+        members = self.aliases.members(representative, start=start)
+        windows = [self.own[i][2] if start else self.own[i][3] for i in members]
+        lower = min(w[0] for w in windows)
+        upper = max(w[1] for w in windows)
+        if start:
+            return lower, upper
+        # an absent candidate's end follows a shared start by its own duration: leave room
+        return lower, upper + max(self.own[i][1] for i in members)
+
+    def _shared_point(self, index: int, *, start: bool) -> cp_model.IntVar:
+        table = self.aliases.start if start else self.aliases.end
+        cache = self._starts if start else self._ends
+        representative = table[index]
+        variable = cache.get(representative)
+        if variable is None:
+            low, high = self._point_domain(representative, start=start)
+            prefix = "s" if start else "e"
+            variable = self.model.new_int_var(low, high, f"{prefix}{representative}")
+            cache[representative] = variable
+        return variable
+
     def add_candidates(self) -> None:
         model = self.model
-        own = [self._own_bounds(c) for c in self.candidates]
-        bounds = least_durations(self.candidates, [o[0] for o in own], [o[1] for o in own])
-        self.result.least = bounds.least
+        own = self.own
+        bounds = self.bounds
+        aliases = self.aliases
+        self._starts: dict[int, cp_model.IntVar] = {}
+        self._ends: dict[int, cp_model.IntVar] = {}
         for c in self.candidates:
             lower, upper, start_window, end_window, fixed = own[c.index]
             least = bounds.least[c.index]
@@ -239,11 +306,19 @@ class _Builder:
                     f"windows (start {list(start_window)}, end {list(end_window)}) within the "
                     f"horizon {self.horizon}"
                 )
+            shared_start = aliases.shares_start(c.index)
+            shared_end = aliases.shares_end(c.index)
             if impossible:
                 least = upper = lower
                 start_window = end_window = (self.origin, self.horizon)
-            start = model.new_int_var(*start_window, f"s{c.index}")
-            end = model.new_int_var(*end_window, f"e{c.index}")
+            if shared_start:
+                start = self._shared_point(c.index, start=True)
+            else:
+                start = model.new_int_var(*start_window, f"s{c.index}")
+            if shared_end or shared_start:
+                end = self._shared_point(c.index, start=False)
+            else:
+                end = model.new_int_var(*end_window, f"e{c.index}")
             duration: cp_model.IntVar | int
             duration = upper if fixed else model.new_int_var(least, upper, f"d{c.index}")
             model.add(end == start + duration)
@@ -255,6 +330,10 @@ class _Builder:
                 active = self.true
             if impossible:
                 model.add(active == 0)
+            if shared_start or shared_end:
+                # the shared variables span every sharer's window: keep this one's own
+                self._post_window(start, start_window, active)
+                self._post_window(end, end_window, active)
             fresh = self._fresh_literal(c, active)
             entry = CandidateVars(start, end, duration, least, start_window, active, fresh)
             if c.alternatives:
@@ -270,11 +349,22 @@ class _Builder:
                         model.add(duration >= at_least).only_enforce_if(literal)
             elif c.has_rules:
                 model.add(fresh == 0)  # not expanded: it cannot satisfy a rule of its own
-            if c.kind is TokenKind.REQUIRED:
+            if c.kind is TokenKind.REQUIRED and not (shared_start or shared_end):
+                # an absent token's times are irrelevant: pin them (fewer symmetric choices)
                 model.add(start == self.origin).only_enforce_if(active.negated())
                 if isinstance(duration, cp_model.IntVar):
                     model.add(duration == least).only_enforce_if(active.negated())
             self.vars.append(entry)
+
+    def _post_window(
+        self, point: cp_model.IntVar, window: tuple[int, int], active: Literal
+    ) -> None:
+        domain = self.model.proto.variables[point.index].domain
+        low, high = domain[0], domain[-1]
+        if window[0] > low:
+            self.model.add(point >= window[0]).only_enforce_if(active)
+        if window[1] < high:
+            self.model.add(point <= window[1]).only_enforce_if(active)
 
     def _fresh_literal(self, c: Candidate, active: Literal) -> Literal:
         if c.kind is not TokenKind.REQUIRED:
@@ -362,8 +452,7 @@ class _Builder:
             group = members.get(sv.component)
             if not group:
                 continue
-            fill = TransitionGaps(sv, self.span, filler_values(self.domain, self.problem, sv))
-            self.result.gaps[sv.component] = fill
+            fill = self.result.gaps[sv.component]
             timeline = TimelineModel(
                 self.model,
                 [self._member(c) for c in group],
@@ -384,7 +473,16 @@ class _Builder:
         if free:
             self.result.free_facts.add(c.index)
         return Member(
-            c, entry.start, entry.end, entry.duration, entry.lower, entry.fresh, first, free
+            c,
+            entry.start,
+            entry.end,
+            entry.duration,
+            entry.lower,
+            entry.fresh,
+            first,
+            free,
+            head=self.margins.head[c.index],
+            tail=self.margins.tail[c.index],
         )
 
     def _free_end(self, c: Candidate) -> bool:
@@ -401,21 +499,20 @@ class _Builder:
 
     def add_compaction(self) -> None:
         """Shrink containers to the hull of what they contain (see planner.solve.compaction)."""
-        hulls = find_hulls(
-            self.domain,
-            self.problem,
-            self.candidates,
-            least=self.result.least,
-            gaps=self.result.gaps,
-            free_facts=self.result.free_facts,
-            span=self.span,
-        )
         model = self.model
-        for hull in hulls:
+        aliases = self.aliases
+        equal_start = {(h.candidate, h.key): h.term for h in aliases.start_equal}
+        equal_end = {(h.candidate, h.key): h.term for h in aliases.end_equal}
+        for hull in self.hulls:
             entry = self.vars[hull.candidate]
             for k, terms in hull.starts.items():
                 literal = entry.fresh if k is None else entry.rules[k]
-                if terms:
+                if (hull.candidate, k) in aliases.start_done:
+                    pass  # the start variable is the dominating term's own
+                elif (term := equal_start.get((hull.candidate, k))) is not None:
+                    point = self._point(term.candidate, term.point) + term.offset
+                    model.add(entry.start == point).only_enforce_if(literal)
+                elif terms:
                     low = model.new_int_var(
                         self.origin - self.span, self.horizon, f"hs{hull.candidate}_{k}"
                     )
@@ -424,7 +521,12 @@ class _Builder:
                     )
                     model.add(entry.start == low).only_enforce_if(literal)
                 ends = hull.ends[k]
-                if ends:
+                if (hull.candidate, k) in aliases.end_done:
+                    pass
+                elif (term := equal_end.get((hull.candidate, k))) is not None:
+                    point = self._point(term.candidate, term.point) + term.offset
+                    model.add(entry.end == point).only_enforce_if(literal)
+                elif ends:
                     high = model.new_int_var(
                         self.origin, self.horizon + self.span, f"he{hull.candidate}_{k}"
                     )
@@ -432,7 +534,7 @@ class _Builder:
                         high, [self._point(t.candidate, t.point) + t.offset for t in ends]
                     )
                     model.add(entry.end == high).only_enforce_if(literal)
-        self.result.compacted = len(hulls)
+        self.result.compacted = len(self.hulls)
 
     # -- measures --------------------------------------------------------------------------
 

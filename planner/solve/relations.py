@@ -45,23 +45,24 @@ def distances(kind: RelationKind, bounds: tuple[Bounds, ...]) -> tuple[Distance,
     """Return the distance constraints of `A kind bounds… B`; raise KeyError if unsupported."""
     first = bounds[0] if bounds else None
     second = bounds[1] if len(bounds) > 1 else None
+    return tuple(
+        Distance(frm, to, 0, 0) if which == 0 or b is None else Distance(frm, to, b.lower, b.upper)
+        for frm, to, which in _TABLE[kind]
+        for b in ((None, first, second)[which],)
+    )
 
-    def d(frm: tuple[Role, Point], to: tuple[Role, Point], b: Bounds | None) -> Distance:
-        if b is None:
-            return Distance(frm, to, 0, 0)
-        return Distance(frm, to, b.lower, b.upper)
 
-    table: dict[RelationKind, tuple[Distance, ...]] = {
-        RelationKind.MEETS: (d(_A_E, _B_S, None),),
-        RelationKind.MET_BY: (d(_B_E, _A_S, None),),
-        RelationKind.BEFORE: (d(_A_E, _B_S, first),),
-        RelationKind.AFTER: (d(_B_E, _A_S, first),),
-        RelationKind.EQUALS: (d(_A_S, _B_S, None), d(_A_E, _B_E, None)),
-        RelationKind.CONTAINS: (d(_A_S, _B_S, first), d(_B_E, _A_E, second)),
-        RelationKind.DURING: (d(_B_S, _A_S, first), d(_A_E, _B_E, second)),
-        RelationKind.STARTS_DURING: (d(_B_S, _A_S, first), d(_A_S, _B_E, second)),
-        RelationKind.ENDS_DURING: (d(_B_S, _A_E, first), d(_A_E, _B_E, second)),
-        RelationKind.START_START: (d(_A_S, _B_S, first),),
-        RelationKind.END_END: (d(_A_E, _B_E, first),),
-    }
-    return table[kind]
+#: Per relation kind: (from point, to point, which bounds: 0 none (exactly 0), 1 first, 2 second).
+_TABLE: dict[RelationKind, tuple[tuple[tuple[Role, Point], tuple[Role, Point], int], ...]] = {
+    RelationKind.MEETS: ((_A_E, _B_S, 0),),
+    RelationKind.MET_BY: ((_B_E, _A_S, 0),),
+    RelationKind.BEFORE: ((_A_E, _B_S, 1),),
+    RelationKind.AFTER: ((_B_E, _A_S, 1),),
+    RelationKind.EQUALS: ((_A_S, _B_S, 0), (_A_E, _B_E, 0)),
+    RelationKind.CONTAINS: ((_A_S, _B_S, 1), (_B_E, _A_E, 2)),
+    RelationKind.DURING: ((_B_S, _A_S, 1), (_A_E, _B_E, 2)),
+    RelationKind.STARTS_DURING: ((_B_S, _A_S, 1), (_A_S, _B_E, 2)),
+    RelationKind.ENDS_DURING: ((_B_S, _A_E, 1), (_A_E, _B_E, 2)),
+    RelationKind.START_START: ((_A_S, _B_S, 1),),
+    RelationKind.END_END: ((_A_E, _B_E, 1),),
+}

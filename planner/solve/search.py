@@ -143,13 +143,21 @@ def add_hint(pm: PlanningModel, assignment: Assignment) -> None:
     """Hint the solver with a previous solution (it speeds up the next lexicographic stage)."""
     model = pm.model
     model.clear_hints()  # type: ignore[no-untyped-call]
+    hints: dict[int, tuple[cp_model.IntVar, int]] = {}  # shared variables are hinted once
+
+    def hint(variable: cp_model.IntVar, value: int) -> None:
+        hints.setdefault(variable.index, (variable, value))
+
     for entry, value in zip(pm.vars, assignment.candidates, strict=True):
-        model.add_hint(entry.start, value.start)
-        model.add_hint(entry.end, value.end)
+        hint(entry.start, value.start)
+        hint(entry.end, value.end)
+    for entry, value in zip(pm.vars, assignment.candidates, strict=True):
         for k, literal in enumerate(entry.rules):
             model.add_hint(literal, value.rule == k)
         for target, literal in entry.merges.items():
             model.add_hint(literal, value.merged_into == target)
+    for variable, number in hints.values():
+        model.add_hint(variable, number)
 
 
 _OUTCOMES = {

@@ -39,6 +39,8 @@ class Member:
     fresh: Literal
     first: bool  # a fact that starts at the origin, so it precedes every other token
     free_end: bool = False  # a first fact nothing else constrains the end of (see _post_first)
+    head: int = 0  # least time from the origin to its start in any plan (bounds.margins)
+    tail: int = 0  # least time from its end to the makespan
 
 
 class TimelineModel:
@@ -86,9 +88,7 @@ class TimelineModel:
             firsts = []  # two facts claim the origin: the circuit decides (and fails)
         others = [m for m in self.members if m not in firsts]
         values = {m.candidate.value for m in others}
-        closed = all(
-            self.fill.gaps(u, w) == self.closure.gaps(u, w) for u in values for w in values
-        )
+        closed = all(self.fill.agrees_with(self.closure, u, w) for u in values for w in values)
         if not closed or len([m for m in self.members if m.first]) > 1:
             self._post_circuit()
             self._post_no_overlap(others, self._stretch(others))
@@ -153,26 +153,28 @@ class TimelineModel:
             for m in scheduled
         ]
         self.model.add_no_overlap(intervals)
-        # redundant load bound: after the initial fact, the tokens and their smallest gaps fit
-        # before the makespan
+        # redundant load bound: the tokens and their smallest gaps fit between the earliest a
+        # first one can start (after the initial fact, after what must precede it) and the
+        # least time the last one leaves before the makespan
         load = cp_model.LinearExpr.weighted_sum(
             [m.fresh for m in scheduled], [m.lower + stretch for m in scheduled]
         )
-        if offset <= stretch:
-            self.model.add(load - stretch + offset <= self.makespan)
-        else:  # the offset only counts when some token is on the timeline
+        lead = min(max(m.head, offset) for m in scheduled)
+        trail = min(m.tail for m in scheduled)
+        if lead + trail <= stretch:
+            self.model.add(load - stretch + lead + trail <= self.makespan)
+        else:  # the margins only count when some token is on the timeline
             some = self.model.new_bool_var(f"busy_{scheduled[0].candidate.component}")
             for m in scheduled:
                 self.model.add_implication(m.fresh, some)
             self.model.add_bool_or([some.negated(), *(m.fresh for m in scheduled)])
-            self.model.add(load - stretch + offset <= self.makespan).only_enforce_if(some)
+            self.model.add(load - stretch + lead + trail <= self.makespan).only_enforce_if(some)
             self.model.add(load - stretch <= self.makespan)
 
     def _post_first(self, first: Member, others: list[Member]) -> None:
         """Make the tokens follow the initial fact, the one right after it with a filler gap."""
         exact = all(
-            self.fill.gaps(first.candidate.value, m.candidate.value)
-            == self.closure.gaps(first.candidate.value, m.candidate.value)
+            self.fill.agrees_with(self.closure, first.candidate.value, m.candidate.value)
             for m in others
         )
         for m in others:
