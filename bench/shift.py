@@ -9,8 +9,10 @@ samples within its bounds; no mistakes, no-shows or robot failures, so every rep
 durations leaving the plan's bounds. Learning is off: every seed starts from the same profile.
 
 The pallets are planned `--batch` at a time (2 by default), one batch after the other, as
-consecutive sessions of a cell: `planner.solve` finds no plan for more than about four pallets
-of the case study at once (see docs/benchmarks/shift.md). A shift's figures add up its batches.
+consecutive sessions of a cell: `planner.solve` plans one or two case-study pallets optimally in
+a few seconds, but larger batches only weakly (see docs/benchmarks/shift.md and plan.md), so ten
+optimal two-pallet plans give shorter shifts than one plan of twenty. A shift's figures add up
+its batches.
 
 Prints, per worker and profile, the median and IQR of cycle time, human idle, robot idle and
 repairs over the seeds; the personalized/generic ratios against the targets (cycle time ≥ 10 %
@@ -28,6 +30,7 @@ import json
 import platform
 import statistics
 import sys
+from collections import Counter
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # run from a checkout, uninstalled
@@ -140,6 +143,14 @@ def main() -> int:
             "n/a (no repairs either way)" if repairs[1] == 0 else f"{repairs[0] / repairs[1]:.2f}"
         )
         print(f"| {name} | {cycle[0] / cycle[1]:.3f} | {fewer} |")
+    print()
+    print("| worker | profile | repairs by trigger (all seeds) |")
+    print("|---|---|---|")
+    for name, by_profile in rows:
+        for generic in (False, True):
+            kinds = Counter(k for s in by_profile[generic] for k in s.replan_kinds)
+            text = ", ".join(f"{k} {n}" for k, n in sorted(kinds.items())) or "none"
+            print(f"| {name} | {'generic' if generic else 'personalized'} | {text} |")
     wall = sum(r.wall_s for r in reports)
     simulated = sum(r.cycle_time_s for r in reports)
     slowest = min(r.speedup for r in reports)

@@ -27,6 +27,7 @@ from planner.executive.events import (
     Reassignment,
     Replanned,
     RobotHalted,
+    RobotStatusChanged,
     ShiftFinished,
     ShiftStarted,
     ShiftStopped,
@@ -55,6 +56,7 @@ from planner.executive.ports import (
     HumanPort,
     HumanTaskRequest,
     PlannedTrajectory,
+    RobotActivity,
     RobotFeedback,
     RobotPort,
     RobotResult,
@@ -88,7 +90,7 @@ from planner.executive.simulation import (
     TaskTruth,
     WorkerBehaviour,
 )
-from planner.executive.tasks import INSTRUCTION_NOTE, DerivedValue, PlanIndex
+from planner.executive.tasks import INSTRUCTION_NOTE, DerivedValue, FunctionOf, PlanIndex
 
 __all__ = [
     "EVENT_TYPES",
@@ -110,6 +112,7 @@ __all__ = [
     "FailedTask",
     "FailureKind",
     "FeedbackIgnored",
+    "FunctionOf",
     "HumanAct",
     "HumanFeedback",
     "HumanPort",
@@ -125,12 +128,14 @@ __all__ = [
     "ReplanRequest",
     "Replanned",
     "Replanner",
+    "RobotActivity",
     "RobotBehaviour",
     "RobotFeedback",
     "RobotHalted",
     "RobotPort",
     "RobotResponse",
     "RobotResult",
+    "RobotStatusChanged",
     "RobotTaskRequest",
     "ScheduledCall",
     "ShiftFinished",

@@ -10,13 +10,13 @@ from __future__ import annotations
 import threading
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import pytest
 
 from planner.domain.model import Domain, Problem
-from planner.domain.plan import Plan
+from planner.domain.plan import Plan, PlanStatus
 from planner.executive import (
     ExecutionEvent,
     ExecutionLog,
@@ -31,11 +31,13 @@ from planner.executive import (
     PlanNotExecutableError,
     Replanned,
     Replanner,
+    RobotActivity,
     RobotBehaviour,
     RobotFeedback,
     RobotHalted,
     RobotResponse,
     RobotResult,
+    RobotStatusChanged,
     RobotTaskRequest,
     ShiftStopped,
     SimulatedClock,
@@ -228,6 +230,30 @@ def test_the_snapshot_shows_running_and_upcoming_tasks() -> None:
     assert shift.result.completed
 
 
+def test_function_of_names_the_function_of_values_without_instruction_notes() -> None:
+    domain, problem = station(1)
+    plan = solver(domain, problem)
+    clock = SimulatedClock()
+    robot = SimulatedRobot(clock, override=exact_robot)
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=SimulatedWorker(clock, EXACT),
+        robot=robot,
+        clock=clock,
+        replanner=solver,
+        function_of=lambda component, value: f"{FUNCTION}{value}" if component == COBOT else None,
+    )
+    events: list[ExecutionEvent] = []
+    executive.bus.subscribe(events.append)
+    assert executive.run().completed
+    functions = {e.value: e.function for e in events if isinstance(e, TaskDispatched)}
+    assert functions["work-r"] == f"{FUNCTION}work-r"  # the robot's, from function_of
+    assert functions["place"] == f"{FUNCTION}place"  # the worker's, from the domain's notes
+    assert robot.executions[0].function == f"{FUNCTION}work-r"
+
+
 def test_a_task_late_within_its_bound_slides_the_plan_without_replanning() -> None:
     domain, problem = station(2)
     nominal = dispatch_times(run_shift(domain, problem))
@@ -390,7 +416,7 @@ def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
     )
     assert shift.result.completed
     (repair,) = shift.result.replans
-    assert repair.failure is FailureKind.OVERRUN and repair.time_s == 14.0
+    assert repair.failure is FailureKind.UNABSORBED and repair.time_s == 14.0
     inspect = next(e for e in shift.of(TaskCompleted) if e.value == "inspect")
     assert inspect.duration_s == 13.0
 
@@ -412,6 +438,28 @@ def test_when_the_rest_cannot_be_planned_around_the_robot_its_running_task_is_wi
         e for e in shift.events if isinstance(e, TaskDispatched) and e.value == "inspect"
     )
     assert holds[1].time_s <= inspect.time_s  # the new hold contains the inspection
+
+
+def test_a_planner_that_runs_out_of_time_on_a_repair_is_asked_again_for_longer() -> None:
+    domain, problem = station(1)
+    limits: list[float] = []
+
+    def slow_then_fine(d: Domain, p: Problem, *, time_limit: float) -> Plan:
+        limits.append(time_limit)
+        if len(limits) == 2:  # the first repair: nothing found in time
+            return replace(solver(d, p, time_limit=time_limit), status=PlanStatus.TIMEOUT)
+        return solver(d, p, time_limit=time_limit)
+
+    shift = run_shift(
+        domain,
+        problem,
+        human=first_request("place", HumanResponse(HumanAct.COMPLETE, 16.0)),
+        planner=slow_then_fine,
+        options=ExecutiveOptions(replan_time_limit_s=2.0, replan_retry_time_limit_s=7.0),
+    )
+    assert shift.result.completed
+    assert limits[1:3] == [2.0, 7.0]
+    assert any("searched again for 7 s" in n for n in shift.result.replans[0].notes)
 
 
 def test_refusing_plans_without_the_guarantee_is_an_option() -> None:
@@ -548,6 +596,58 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
     assert result.cycle_time_s >= plan.metrics.makespan * 0.01 * 0.9
 
 
+def test_robot_status_reports_become_events_in_order_with_the_override_clamped() -> None:
+    domain, problem = station(1)
+    domain = type(domain)(
+        **{
+            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
+            "time_unit_seconds": 0.01,
+        }
+    )
+    plan = solver(domain, problem)
+
+    class Human:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    class Robot:
+        def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
+            feedback.status(task.task_id, RobotActivity.MOVING, speed_override=1.7)
+            feedback.status(task.task_id, RobotActivity.STOPPED, location="P2", speed_override=0)
+            feedback.status(task.task_id, RobotActivity.WORKING, location="P2", step="fasten")
+            threading.Timer(
+                task.expected_s, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)
+            ).start()
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def halt(self) -> None:
+            pass
+
+    executive = Executive(
+        plan, domain, problem, human=Human(), robot=Robot(), clock=WallClock(), replanner=solver
+    )
+    statuses: list[RobotStatusChanged] = []
+    executive.bus.subscribe(
+        lambda e: statuses.append(e) if isinstance(e, RobotStatusChanged) else None
+    )
+    result = executive.run()
+    assert result.completed, result.reason
+    robot_tasks = {e.task_id for e in statuses}
+    assert robot_tasks, "the robot had tasks and reported on them"
+    for task_id in robot_tasks:
+        mine = [e for e in statuses if e.task_id == task_id]
+        assert [(e.activity, e.location, e.speed_override, e.step) for e in mine] == [
+            (RobotActivity.MOVING, None, 1.0, ""),
+            (RobotActivity.STOPPED, "P2", 0.0, ""),
+            (RobotActivity.WORKING, "P2", 1.0, "fasten"),
+        ]
+
+
 # -- the log and many shifts ---------------------------------------------------------------------
 
 
@@ -591,4 +691,10 @@ def test_a_hundred_seeded_shifts_all_complete_or_stop_with_a_stated_reason() -> 
     completed = sum(r.completed for r in outcomes)
     assert completed >= 90
     failures = Counter(r.failure for o in outcomes for r in o.replans)
-    assert set(failures) == set(FailureKind) - {FailureKind.CANNOT_DO}  # every fault happened
+    injected = {
+        FailureKind.OVERRUN,
+        FailureKind.NO_SHOW,
+        FailureKind.ROBOT_FAILURE,
+        FailureKind.HUMAN_FAILURE,
+    }
+    assert injected <= set(failures)  # every injected fault happened and was repaired
