@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -11,6 +12,7 @@ from typing import cast
 from ortools.sat.python import cp_model
 
 from planner.domain.plan import Incumbent
+from planner.solve.balance import balanced_choices
 from planner.solve.model import ObjectiveExpression, PlanningModel
 
 
@@ -184,8 +186,13 @@ def _solver(options: SolveOptions, time_limit: float, subsolver: str | None) -> 
 def _solve(pm: PlanningModel, solver: cp_model.CpSolver, recorder: _Recorder) -> _Result:
     solver.best_bound_callback = recorder.on_bound
     status = solver.solve(pm.model, recorder)
-    if status == cp_model.MODEL_INVALID:  # pragma: no cover - a bug in the model builder
-        raise RuntimeError(f"internal error: CP-SAT rejected the model: {pm.model.validate()}")
+    if status == cp_model.MODEL_INVALID:
+        problem = pm.model.validate()
+        if problem:  # pragma: no cover - a bug in the model builder
+            raise RuntimeError(f"internal error: CP-SAT rejected the model: {problem}")
+        # A valid model CP-SAT's own presolve broke (its symmetry reasoning can build a postsolve
+        # model whose domains overflow int64): this phase found nothing, the others go on.
+        return Outcome.UNKNOWN, None, None, -math.inf
     outcome = _OUTCOMES.get(status, Outcome.UNKNOWN)
     if outcome in (Outcome.OPTIMAL, Outcome.FEASIBLE):
         return (
@@ -218,6 +225,8 @@ def _sequential(
     best = _solve(pm, warmup, recorder)
     if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
         best = _merge(best, _first_plan(pm, options, 0.5 * remaining(), recorder))
+        if best[1] is not None:
+            add_hint(pm, best[1])  # the later phases start from the constructed plan
     # Objective lower-bound search proves assignment-like optima fast; CP-SAT's own portfolio
     # (with large-neighbourhood search) improves big schedules and copes with many unification
     # choices, where it goes first.
@@ -244,20 +253,30 @@ def _sequential(
 
 
 def _first_plan(
-    pm: PlanningModel, options: SolveOptions, time_limit: float, recorder: _Recorder
+    pm: PlanningModel,
+    options: SolveOptions,
+    time_limit: float,
+    recorder: _Recorder,
+    *,
+    balanced: bool = True,
 ) -> _Result:
-    """Look for any plan with a constructive search: alternatives in order, earliest starts.
+    """Look for any plan with a constructive search: a list schedule at earliest starts.
 
-    The search follows a decision strategy (the first alternative of each choice, then each
-    start at its earliest) with light presolve; large compiled batches get their first plan this
-    way in seconds where the general searches may find none within the time limit.
+    The search follows a decision strategy (each choice's alternative, then each start at its
+    earliest) with light presolve; large compiled batches get their first plan this way in
+    seconds where the general searches may find none within the time limit. The alternatives are
+    those of `balanced_choices` (loads spread over positions and agents), or with `balanced`
+    false the first of each choice.
     """
     model = pm.model
-    literals = [cast(cp_model.IntVar, literal) for entry in pm.vars for literal in entry.rules]
+    if balanced:
+        choices = balanced_choices(pm.expansion.candidates, pm.least)
+        literals = [cast(cp_model.IntVar, pm.vars[i].rules[k]) for i, k in choices.items()]
+    else:
+        literals = [cast(cp_model.IntVar, lit) for entry in pm.vars for lit in entry.rules]
     model.add_decision_strategy(literals, cp_model.CHOOSE_FIRST, cp_model.SELECT_MAX_VALUE)
-    model.add_decision_strategy(
-        [entry.start for entry in pm.vars], cp_model.CHOOSE_LOWEST_MIN, cp_model.SELECT_MIN_VALUE
-    )
+    for group in _by_root(pm):
+        model.add_decision_strategy(group, cp_model.CHOOSE_LOWEST_MIN, cp_model.SELECT_MIN_VALUE)
     solver = _solver(options, time_limit, "fixed")
     solver.parameters.stop_after_first_solution = True
     solver.parameters.cp_model_probing_level = 0
@@ -266,6 +285,25 @@ def _first_plan(
         return _solve(pm, solver, recorder)
     finally:
         model.proto.search_strategy.clear()  # the other phases search their own way
+
+
+def _by_root(pm: PlanningModel) -> list[list[cp_model.IntVar]]:
+    """Return the start variables grouped by the goal or fact each candidate descends from, in
+    the problem's order: scheduled one group after the other, each goal's tokens fit around the
+    earlier goals' (a serial schedule generation scheme, one job at a time)."""
+    candidates = pm.expansion.candidates
+    root = list(range(len(candidates)))
+    for c in candidates:
+        if c.parent is not None:
+            root[c.index] = root[c.parent]
+    groups: dict[int, list[cp_model.IntVar]] = {}
+    seen: set[int] = set()
+    for c in candidates:
+        start = pm.vars[c.index].start
+        if start.index not in seen:  # shared variables once, with the first sharer's goal
+            seen.add(start.index)
+            groups.setdefault(root[c.index], []).append(start)
+    return list(groups.values())
 
 
 def _merge(best: _Result, new: _Result) -> _Result:
