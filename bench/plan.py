@@ -62,12 +62,17 @@ def run_case(
     time_limit: float = 10.0,
     workers: int = 1,
     seed: int = 0,
+    deterministic_limit: float | None = None,
 ) -> Row:
     """Solve one case for nominal makespan and return its figures."""
     agents = {a.component for a in domain.annotations.agents}
     tasks = sum(1 for c in expand(domain, problem).candidates if c.component in agents)
     options = SolveOptions(
-        time_limit=time_limit, workers=workers, seed=seed, deterministic=workers == 1
+        time_limit=time_limit,
+        deterministic_limit=deterministic_limit,
+        workers=workers,
+        seed=seed,
+        deterministic=workers == 1,
     )
     started = time.perf_counter()
     plan = solve(domain, problem, options=options)
@@ -137,6 +142,13 @@ def main() -> int:
     parser.add_argument("--time-limit", type=float, default=None, help="seconds per case")
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument(
+        "--deterministic-limit",
+        type=float,
+        default=None,
+        help="CP-SAT deterministic time per case (default: 0.2 per second of the time limit); "
+        "with a generous --time-limit the figures do not depend on the machine's load",
+    )
+    parser.add_argument(
         "--families",
         nargs="+",
         default=["assignment", "shift", "lus"],
@@ -169,6 +181,7 @@ def main() -> int:
                         problem,
                         time_limit=args.time_limit or 10.0,
                         workers=args.workers,
+                        deterministic_limit=args.deterministic_limit,
                     )
                 )
                 print_table(rows[-1:], header=False)
@@ -183,6 +196,7 @@ def main() -> int:
                         problem,
                         time_limit=limit(25),
                         workers=args.workers,
+                        deterministic_limit=args.deterministic_limit,
                     )
                 )
                 print_table(rows[-1:], header=False)
@@ -199,6 +213,7 @@ def main() -> int:
                         problem,
                         time_limit=limit(size),
                         workers=args.workers,
+                        deterministic_limit=args.deterministic_limit,
                     )
                 )
                 print_table(rows[-1:], header=False)

@@ -25,9 +25,15 @@ class SolveOptions:
     search ends by proof rather than by the time limit. With more workers, `deterministic`
     interleaves their strategies in fixed batches (reproducible, slower); without it they race
     (faster on hard instances, not reproducible).
+
+    `deterministic_limit` caps the single worker's search in CP-SAT's deterministic time (units
+    of work that do not depend on the machine's load); None gives `DETERMINISTIC_PER_SECOND`
+    per second of `time_limit`. A search that stops at this cap, not at the wall-clock limit,
+    is reproducible even when it is not proven optimal.
     """
 
     time_limit: float = 10.0
+    deterministic_limit: float | None = None
     seed: int = 0
     workers: int = 1
     deterministic: bool = True
@@ -35,6 +41,12 @@ class SolveOptions:
     max_candidates: int = 50_000
     repair: bool = True
     warmup: float = 0.1  # CP-SAT deterministic time of the single worker's warm-up phase
+
+
+#: Deterministic time per wall-clock second of the default single-worker budget: about what
+#: CP-SAT does in a second on the 2-core benchmark machine under load (0.2–0.4 when idle), so the
+#: deterministic cap, not the clock, usually ends the search.
+DETERMINISTIC_PER_SECOND = 0.2
 
 
 @dataclass(frozen=True, slots=True)
@@ -220,11 +232,27 @@ def _sequential(
     def remaining() -> float:
         return time_limit - (time.perf_counter() - begun)
 
+    budget = (
+        options.deterministic_limit
+        if options.deterministic_limit is not None
+        else DETERMINISTIC_PER_SECOND * time_limit
+    )
+    spent = 0.0
+
+    def work(solver: cp_model.CpSolver) -> float:
+        """Deterministic time left after `solver`'s run (each phase's cap is a share of it)."""
+        nonlocal spent
+        spent += solver.response_proto.deterministic_time
+        return max(budget - spent, 0.0)
+
     warmup = _solver(options, time_limit, "no_lp")
-    warmup.parameters.max_deterministic_time = options.warmup
+    warmup.parameters.max_deterministic_time = min(options.warmup, budget)
     best = _solve(pm, warmup, recorder)
-    if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
-        best = _merge(best, _first_plan(pm, options, 0.5 * remaining(), recorder))
+    left = work(warmup)
+    if best[0] is Outcome.UNKNOWN and remaining() > 0.01 and left > 0:
+        first, result = _first_plan(pm, options, 0.5 * remaining(), recorder, work=0.5 * left)
+        best = _merge(best, result)
+        left = work(first)
         if best[1] is not None:
             add_hint(pm, best[1])  # the later phases start from the constructed plan
     # Objective lower-bound search proves assignment-like optima fast; CP-SAT's own portfolio
@@ -235,15 +263,18 @@ def _sequential(
     if merges > len(pm.vars):
         proofs.reverse()
     for k, (subsolver, symmetry) in enumerate(proofs):
-        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01:
+        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
             break
-        share = remaining() if k == len(proofs) - 1 else 0.5 * remaining()
+        last = k == len(proofs) - 1
+        share = remaining() if last else 0.5 * remaining()
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
         proof = _solver(options, share, subsolver)
+        proof.parameters.max_deterministic_time = left if last else 0.5 * left
         proof.parameters.symmetry_level = symmetry
         if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
             proof.parameters.interleave_search = True
         result = _solve(pm, proof, recorder)
+        left = work(proof)
         if cap is not None:
             cap.proto.linear.domain[-1] = 2**62  # lift the cap: later stages start afresh
         if result[0] is Outcome.INFEASIBLE and best[1] is not None:
@@ -259,7 +290,8 @@ def _first_plan(
     recorder: _Recorder,
     *,
     balanced: bool = True,
-) -> _Result:
+    work: float | None = None,
+) -> tuple[cp_model.CpSolver, _Result]:
     """Look for any plan with a constructive search: a list schedule at earliest starts.
 
     The search follows a decision strategy (each choice's alternative, then each start at its
@@ -281,8 +313,10 @@ def _first_plan(
     solver.parameters.stop_after_first_solution = True
     solver.parameters.cp_model_probing_level = 0
     solver.parameters.symmetry_level = 0
+    if work is not None:
+        solver.parameters.max_deterministic_time = work
     try:
-        return _solve(pm, solver, recorder)
+        return solver, _solve(pm, solver, recorder)
     finally:
         model.proto.search_strategy.clear()  # the other phases search their own way
 

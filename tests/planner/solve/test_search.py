@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import time
 
-from planner.examples import lus_domain
+from planner.domain.plan import PlanStatus
+from planner.examples import assignment_family, lus_domain
+from planner.solve import solve
 from planner.solve.balance import balanced_choices
 from planner.solve.expansion import expand
 from planner.solve.model import build_model
 from planner.solve.objectives import DurationMode
 from planner.solve.search import Outcome, SolveOptions, _first_plan, _Recorder
+from planner.validate import validate_plan
 
 
 def _model(pallets: int):  # type: ignore[no-untyped-def]
@@ -48,9 +51,21 @@ def test_the_balanced_first_plan_is_shorter_than_the_first_alternatives() -> Non
     for balanced in (True, False):
         pm = _model(4)
         recorder = _Recorder(1, time.perf_counter(), "first", None)
-        outcome, assignment, value, _ = _first_plan(
+        _, (outcome, assignment, value, _) = _first_plan(
             pm, SolveOptions(), 5.0, recorder, balanced=balanced
         )
         assert outcome is Outcome.FEASIBLE and assignment is not None and value is not None
         makespans[balanced] = value
     assert makespans[True] < makespans[False]
+
+
+def test_a_search_stopped_by_its_deterministic_limit_is_reproducible() -> None:
+    # a 50-task instance is not proven within 0.2 units of CP-SAT's deterministic time: the cap,
+    # not the wall clock, ends the search, so the same plan comes back whatever the load
+    domain, problem = assignment_family(50, seed=1, hold_positions=True)
+    options = SolveOptions(time_limit=60, deterministic_limit=0.2)
+    first = solve(domain, problem, options=options)
+    second = solve(domain, problem, options=options)
+    assert first.status is PlanStatus.FEASIBLE
+    assert first.to_json(timings=False) == second.to_json(timings=False)
+    assert validate_plan(domain, problem, first).valid
