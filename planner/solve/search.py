@@ -249,27 +249,35 @@ def _sequential(
     warmup.parameters.max_deterministic_time = min(options.warmup, budget)
     best = _solve(pm, warmup, recorder)
     left = work(warmup)
-    if best[0] is Outcome.UNKNOWN and remaining() > 0.01 and left > 0:
+    constructed = best[0] is Outcome.UNKNOWN
+    if constructed and remaining() > 0.01 and left > 0:
         first, result = _first_plan(pm, options, 0.5 * remaining(), recorder, work=0.5 * left)
         best = _merge(best, result)
         left = work(first)
         if best[1] is not None:
             add_hint(pm, best[1])  # the later phases start from the constructed plan
-    # Objective lower-bound search proves assignment-like optima fast; CP-SAT's own portfolio
-    # (with large-neighbourhood search) improves big schedules and copes with many unification
-    # choices, where it goes first.
+    # Phases: (subsolver, symmetry level, share of the time left). On models the warm-up solves,
+    # the LP-based search goes first: it proves the case study's batches (4 pallets: 4-18 s)
+    # where objective lower-bound search stalls a few percent below the optimum; lower-bound
+    # search then proves assignment-like optima, and CP-SAT's portfolio (with large-neighbourhood
+    # search) improves what is left. Models too large for the warm-up skip the LP search (it
+    # neither improves their constructed plan nor bounds it well). The portfolio goes first on
+    # models with more unification choices than candidates, where lower-bound search stalls.
     merges = sum(len(v.merges) for v in pm.vars)
-    proofs: list[tuple[str | None, int]] = [("objective_lb_search", 4), (None, 2)]
+    proofs: list[tuple[str | None, int, float]] = [
+        ("objective_lb_search", 4, 0.5),
+        (None, 2, 1.0),
+    ]
+    if not constructed:
+        proofs.insert(0, ("default_lp", 2, 0.8))
     if merges > len(pm.vars):
-        proofs.reverse()
-    for k, (subsolver, symmetry) in enumerate(proofs):
+        proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
+    for subsolver, symmetry, fraction in proofs:
         if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
             break
-        last = k == len(proofs) - 1
-        share = remaining() if last else 0.5 * remaining()
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
-        proof = _solver(options, share, subsolver)
-        proof.parameters.max_deterministic_time = left if last else 0.5 * left
+        proof = _solver(options, fraction * remaining(), subsolver)
+        proof.parameters.max_deterministic_time = fraction * left
         proof.parameters.symmetry_level = symmetry
         if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
             proof.parameters.interleave_search = True
@@ -367,10 +375,13 @@ def run_stage(
 
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
-    and settles small problems), a constructive first plan if there is none yet, then
-    two phases capped by the best plan: objective lower-bound search (with CP-SAT's symmetry
-    reasoning in search, which identical pallets need) and CP-SAT's portfolio interleaved in the
-    one thread, each with half the time left. More workers run the portfolio in parallel.
+    and settles small problems), a constructive first plan if there is none yet, then phases
+    capped by the best plan: CP-SAT's LP-based search (only when the warm-up found a plan; 80 %
+    of what is left), objective lower-bound search (with CP-SAT's symmetry reasoning in search,
+    which identical pallets need; half of what is left) and CP-SAT's portfolio interleaved in
+    the one thread (the rest). Each phase's share is taken both of the wall-clock time and of the
+    deterministic budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
+    parallel.
     """
     pm.model.minimize(objective.expr)
     recorder = _Recorder(objective.divisor, started, stage, progress)
