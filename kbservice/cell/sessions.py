@@ -2,7 +2,8 @@
 executed shift, with every event recorded, streamed and learned from.
 
 One session runs on its own thread: plan (`PlanBook`), then `planner.executive.Executive` with
-the interface as its `HumanPort`, the robot stand-in as its `RobotPort` and the session clock.
+the interface as its `HumanPort`, the robot as its `RobotPort` (the PyBullet station in its own
+process, `kbservice.robotics`, or the stand-in that samples durations) and the session clock.
 Its events are appended to the records before they are streamed; completed human tasks become
 performance records (`kbservice.learning`). A report from a device is committed before it is
 handed to the executive, so an acknowledged confirmation survives a crash.
@@ -11,6 +12,7 @@ handed to the executive, so an acknowledged confirmation survives a crash.
 from __future__ import annotations
 
 import logging
+import math
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -24,7 +26,7 @@ from kbservice.cell.interface_port import InterfaceWorker
 from kbservice.cell.knowledge import CellKnowledgeBase
 from kbservice.cell.planning import BatchRequest, Objective
 from kbservice.cell.plans import LoadedPlan, PlanBook
-from kbservice.cell.standin import StandInRobot
+from kbservice.cell.standin import StandInRobot, stand_in_geometry
 from kbservice.errors import ConflictError
 from kbservice.store.sessions import (
     EventRecord,
@@ -42,6 +44,7 @@ from planner.executive import (
     ExecutionSnapshot,
     Executive,
     ExecutiveOptions,
+    Replanned,
     ShiftFinished,
     ShiftStopped,
     TaskCompleted,
@@ -65,7 +68,7 @@ class SessionOptions:
     """How sessions run: the clock's speed, the planner's limits, the executive's patience."""
 
     time_scale: float = 1.0
-    robot: str = "standin"  # "station": the simulated UR10e (PyBullet) in its own process
+    robot: str = "station"  # the simulated UR10e (PyBullet) in its own process; or "standin"
     planner_time_limit_s: float = 10.0
     no_show_timeout_s: float = 120.0
     max_active: int = 1
@@ -241,6 +244,11 @@ class SessionManager:
         from kbservice.learning import PerformanceLearner
         from planner.solve import SolveOptions, solve
 
+        live = None
+        if self._options.robot == "station":
+            from kbservice.robotics.wiring import LiveStation
+
+            live = LiveStation(self._knowledge.catalog().knowledge)
         clock = ScaledClock(self._options.time_scale)
 
         def replanner(domain: Any, problem: Any, *, time_limit: float) -> Any:
@@ -248,13 +256,14 @@ class SessionManager:
 
         station = None
         robot: Any
-        if self._options.robot == "station":
-            from kbservice.robotics.wiring import station_port
-
-            station = station_port(self._knowledge.catalog().knowledge, clock)
-            robot = station
+        if live is not None:
+            station = robot = live.port(clock)
         else:
-            robot = StandInRobot(clock, seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF)
+            robot = StandInRobot(
+                clock,
+                seed=int(session_id.removeprefix("s-"), 16) & 0xFFFF,
+                geometry=stand_in_geometry(self._knowledge.knowledge()),
+            )
         from kbservice.robotics.wiring import follow_worker, function_of
 
         executive = Executive(
@@ -274,7 +283,8 @@ class SessionManager:
         learner = self._knowledge.write(
             lambda kb: PerformanceLearner(kb=kb, shift_start=datetime.now(UTC))
         )
-        executive.bus.subscribe(self._recorder(session_id))
+        final: list[Callable[[], None]] = []
+        executive.bus.subscribe(self._recorder(session_id, final))
         if station is not None:
             executive.bus.subscribe(follow_worker(station))
         executive.bus.subscribe(self._learning(session_id, learner))
@@ -290,9 +300,18 @@ class SessionManager:
         self._append(session_id, "session_running", 1, None, {"plan": loaded.stored.id})
         try:
             result = executive.run()
+        except BaseException:
+            for call in final:
+                call()
+            raise
         finally:
             if station is not None:
                 station.close()
+        self._append(
+            session_id, "execution_checked", result.plan_version, None, _checked(result, station)
+        )
+        for call in final:  # the shift's last event, now that its check is on record
+            call()
         status = SessionStatus.FINISHED if result.completed else SessionStatus.STOPPED
         self._end(session_id, status, result.reason, plan_version=result.plan_version)
 
@@ -325,12 +344,24 @@ class SessionManager:
         self._hub.publish(record)
         return record
 
-    def _recorder(self, session_id: str) -> Callable[[ExecutionEvent], None]:
-        """Return the subscriber that keeps the task table and the event records."""
+    def _recorder(
+        self, session_id: str, final: list[Callable[[], None]] | None = None
+    ) -> Callable[[ExecutionEvent], None]:
+        """Return the subscriber that keeps the task table and the event records.
+
+        With `final`, the shift's last event (and the status it sets) is not recorded but left
+        there as a call, so the session can record what it checked about the execution first.
+        """
 
         version = [1]  # the plan version the session record holds
 
         def record(event: ExecutionEvent) -> None:
+            if final is not None and isinstance(event, ShiftFinished | ShiftStopped):
+                final.append(lambda: _record(event))
+                return
+            _record(event)
+
+        def _record(event: ExecutionEvent) -> None:
             data = event_to_dict(event)
             task_id = None
             if isinstance(event, TaskEvent):
@@ -351,9 +382,19 @@ class SessionManager:
             elif event.plan_version != version[0]:
                 self._store.update(session_id, plan_version=event.plan_version)
                 version[0] = event.plan_version
+            if isinstance(event, Replanned):
+                self._withdraw(session_id, kept=frozenset(event.kept_running))
             self._append(session_id, event.kind, event.plan_version, task_id, data)
 
         return record
+
+    def _withdraw(self, session_id: str, *, kept: frozenset[str]) -> None:
+        """Mark the open tasks a new plan did not keep as cancelled (the executive withdrew
+        them), so the session's `current` tasks are the ones still asked for."""
+        for task in self._store.tasks(session_id):
+            open_ = task.status in (TaskStatus.REQUESTED, TaskStatus.STARTED)
+            if open_ and task.executive_id not in kept:
+                self._store.set_task_status(task.id, TaskStatus.CANCELLED)
 
     def _track(self, session_id: str, event: TaskEvent, task_id: str) -> None:
         if isinstance(event, TaskDispatched):
@@ -508,3 +549,40 @@ class SessionManager:
 def is_final(kind: str) -> bool:
     """Return whether an event ends its session's stream."""
     return kind in FINAL_EVENTS
+
+
+def _checked(result: Any, station: Any) -> dict[str, Any]:
+    """Return what the session's record keeps about its execution: whether the independent
+    validator accepts the executed timeline, and the robot's safety figures."""
+    data: dict[str, Any] = {"completed": result.completed, "cycle_time_s": result.cycle_time_s}
+    if result.completed:
+        data.update(_validated(result))
+    else:
+        data.update(executed_valid=None, violations=[])  # a stopped shift's rest never ran
+    if station is not None:
+        separation = station.log.min_separation_m
+        moving = station.log.min_separation_moving_m
+        data["robot"] = {
+            "kind": "station",
+            "tasks": len(station.log.executed),
+            "safety_stops": station.log.safety_stops,
+            "min_separation_m": None if math.isinf(separation) else round(separation, 4),
+            "min_separation_moving_m": None if math.isinf(moving) else round(moving, 4),
+        }
+    return data
+
+
+def _validated(result: Any) -> dict[str, Any]:
+    from planner.validate import validate_plan
+
+    try:
+        report = validate_plan(
+            result.final_domain, result.final_problem, result.executed_plan(), observed=True
+        )
+    except Exception as error:  # the check must never fail the session it reports on
+        _LOG.exception("checking the executed timeline failed")
+        return {"executed_valid": None, "violations": [f"the check failed: {error}"]}
+    return {
+        "executed_valid": report.valid,
+        "violations": [str(v) for v in report.violations[:20]],
+    }

@@ -211,20 +211,48 @@ def _goal_pieces(knowledge: CellKnowledge) -> dict[str, set[str]]:
     return result
 
 
+def _pallet_fixtures(
+    knowledge: CellKnowledge, pallet: ProductionObject | None
+) -> tuple[list[ProductionObject], ProductionObject | None]:
+    """Return a pallet's nuts and its rest, told apart by what the functions work on.
+
+    A nut is a fixture some function targets (screwing, unscrewing); a rest is a fixture no
+    function targets: the unmounted piece lies there (the functions target the piece).
+    """
+    objects = {o.iri: o for o in knowledge.objects}
+    fixtures = [objects[f] for f in sorted(pallet.fixtures) if f in objects] if pallet else []
+    targets = {f.target for f in knowledge.functions.values() if f.target}
+    nuts = [f for f in fixtures if f.iri in targets]
+    rests = [f for f in fixtures if f.iri not in targets]
+    if len(rests) > 1:
+        assert pallet is not None
+        raise LayoutMappingError(
+            f"pallet <{pallet.iri}> has {len(rests)} fixtures no function targets "
+            f"({', '.join(f'<{r.iri}>' for r in rests)}); the robot reads such a fixture as "
+            "the pallet's rest, so declare at most one"
+        )
+    return nuts, (rests[0] if rests else None)
+
+
 def _workpieces(
     knowledge: CellKnowledge,
 ) -> tuple[tuple[rl.Workpiece, ...], dict[str, str]]:
-    """One robot workpiece type per goal: its pallet's nut and the piece's box and grasp."""
+    """One robot workpiece type per goal: its pallet's nut and rest, the piece's box and grasp."""
     objects = {o.iri: o for o in knowledge.objects}
     workpieces: list[rl.Workpiece] = []
     name_of_piece: dict[str, str] = {}
     for goal_iri, pieces in sorted(_goal_pieces(knowledge).items()):
         goal = next(g for g in knowledge.goals if g.iri == goal_iri)
         pallet = objects.get(goal.workpiece or "")
-        # The pallet itself is the target of the pallet moves; the robot handles the pieces.
-        for piece_iri in sorted(p for p in pieces if p in objects and p != goal.workpiece):
+        fixtures = set(pallet.fixtures) if pallet else set()
+        nuts, rest = _pallet_fixtures(knowledge, pallet)
+        # The pallet itself is the target of the pallet moves and its nut (a fixture) the target
+        # of the screwing; the robot's workpiece is the piece mounted on the pallet.
+        carried = sorted(
+            p for p in pieces if p in objects and p != goal.workpiece and p not in fixtures
+        )
+        for piece_iri in carried:
             piece = objects[piece_iri]
-            nuts = [objects[f] for f in (pallet.fixtures if pallet else ()) if f in objects]
             screw = nuts[0].grasp_offset if nuts else None
             name = (pallet.label if pallet and pallet.label else None) or _local(piece_iri)
             workpieces.append(
@@ -240,13 +268,25 @@ def _workpieces(
                             goal.workpiece or piece_iri,
                         )
                     ),
+                    rest_offset=_rest_offset(rest),
                     iri=piece.iri,
                 )
             )
             name_of_piece[piece.iri] = name
+            for nut in nuts:
+                name_of_piece.setdefault(nut.iri, name)  # screwing works on the piece's pallet
             if goal.workpiece:
                 name_of_piece.setdefault(goal.workpiece, name)  # the pallet moves carry it
     return tuple(workpieces), name_of_piece
+
+
+def _rest_offset(rest: ProductionObject | None) -> rl.Vector3 | None:
+    if rest is None:
+        return None
+    offset = _require(
+        rest.grasp_offset, "grasp offset (the centre of the rest's surface)", rest.iri
+    )
+    return _vector(offset)
 
 
 def _worker_lane(

@@ -12,23 +12,41 @@ paced on the wall clock by a timer thread for a live cell).
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
 import multiprocessing.connection
 import threading
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from kbservice.robotics.layout import LayoutMappingError, RobotCatalog
 from planner.executive.ports import (
     PlannedTrajectory,
+    RobotActivity,
     RobotFeedback,
     RobotResult,
     RobotTaskRequest,
 )
 from robot.scene import layout as rl
-from robot.scene.avatar import avatar_motion_for
+from robot.scene.avatar import AvatarKeyframe, AvatarPath, AvatarPose, avatar_motion_for
 
+_LOG = logging.getLogger(__name__)
+
+#: How often an unchanged status is reported again (s): the executive then knows a robot held
+#: by the worker's presence is alive (late, not stuck).
+STATUS_HEARTBEAT_S = 5.0
+#: How far the worker steps back from her lane between tasks (m), to read the next instruction.
+STEP_BACK_M = 0.8
+#: The station's control rate (Hz).
+CONTROL_RATE_HZ = 125.0
+#: How long the robot waits, paused by speed-and-separation monitoring, for the worker to step
+#: back before it gives the task up (s): longer than a worker's task at the next position, so a
+#: robot held up by her resumes when she is done instead of failing the task (the executive
+#: is told it is stopped, not stuck).
+MAX_WAIT_FOR_WORKER_S = 240.0
 #: How long to wait for the robot process to answer one task (wall seconds) before calling it hung.
 TASK_TIMEOUT_S = 300.0
 
@@ -53,6 +71,19 @@ class TaskSummary:
     safety_stops: int
     overruns: int
     planning_time_s: float
+    min_separation_moving_m: float = float("inf")  # while the robot moved
+    steps: tuple[StepSummary, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class StepSummary:
+    """One skill step of an executed task: what the worker's display shows about it."""
+
+    name: str
+    location: str  # the layout's place name
+    moving: bool
+    duration_s: float  # simulated
+    override_changes: tuple[tuple[float, float], ...]  # (s from the step's start, override)
 
 
 @dataclass
@@ -67,9 +98,21 @@ class StationLog:
         return min((s.min_separation_m for _, s in self.executed), default=float("inf"))
 
     @property
+    def min_separation_moving_m(self) -> float:
+        """Return the smallest separation while the robot moved (metres; inf if never near)."""
+        return min((s.min_separation_moving_m for _, s in self.executed), default=float("inf"))
+
+    @property
     def safety_stops(self) -> int:
         """Return the number of speed-and-separation stops."""
         return sum(s.safety_stops for _, s in self.executed)
+
+
+def _on_clock(path: AvatarPath | None, clock_s: float) -> AvatarPath | None:
+    """Return `path` (times from the request) on the robot simulation's own clock."""
+    if path is None:
+        return None
+    return AvatarPath(tuple(AvatarKeyframe(k.t + clock_s, k.pose) for k in path.keyframes))
 
 
 def _serve(
@@ -98,11 +141,15 @@ def _serve(
             if kind == "quit":
                 break
             if kind == "set_piece":
-                executor.set_piece(message[1], message[2])
+                executor.set_piece(message[1], message[2], rest=message[3])
+            elif kind == "unmounted":
+                executor.piece_unmounted(message[1])
+            elif kind == "released":
+                executor.piece_released(message[1])
             elif kind == "set_tight":
                 executor.set_tight(message[1], message[2])
             elif kind == "execute":
-                task, worker_path = message[1], message[2]
+                task, worker_path = message[1], _on_clock(message[2], executor.clock_s)
                 try:
                     result = executor.execute(task, worker_path=worker_path)
                 except Exception as error:
@@ -132,6 +179,17 @@ def _serve(
                         safety_stops=int(result.safety_stops),
                         overruns=int(result.overruns),
                         planning_time_s=float(result.planning_time_s),
+                        min_separation_moving_m=float(result.min_separation_moving_m),
+                        steps=tuple(
+                            StepSummary(
+                                s.name,
+                                s.location,
+                                s.moving,
+                                float(s.duration_s),
+                                tuple((float(a), float(b)) for a, b in s.override_changes),
+                            )
+                            for s in result.skills
+                        ),
                     )
                 )
             elif kind == "clock":
@@ -145,11 +203,21 @@ class RobotProcess:
     """The robot simulation in a spawned child process, with a thread-safe stop."""
 
     def __init__(self, layout: rl.StationLayout, *, settings: Any = None) -> None:
+        from robot.execution.control import ControlSettings
         from robot.skills.settings import ExecutorSettings
 
         # This process already isolates the robot from the service, so it plans in-process (a
-        # daemonic process may not start the planner's own worker process anyway).
-        settings = settings or ExecutorSettings(use_worker_process=False)
+        # daemonic process may not start the planner's own worker process anyway). It controls
+        # at 125 Hz (a UR CB-series controller's rate): the station then simulates about 20x
+        # faster than real time, enough to stay ahead of a live session's accelerated clock.
+        settings = settings or ExecutorSettings(
+            use_worker_process=False,
+            control=ControlSettings(
+                rate_hz=CONTROL_RATE_HZ,
+                tick_budget_s=1.0 / CONTROL_RATE_HZ,
+                max_wait_s=MAX_WAIT_FOR_WORKER_S,
+            ),
+        )
         context = multiprocessing.get_context("spawn")
         self._stop = context.Event()
         self._connection, child = context.Pipe()
@@ -187,6 +255,18 @@ class RobotProcess:
         assert isinstance(answer, TaskSummary)
         return answer
 
+    def wait_ready(self, timeout_s: float = 120.0) -> bool:
+        """Return once the child has loaded its simulation (True), or False after `timeout_s`."""
+        with self._lock:
+            try:
+                self._connection.send(("clock",))
+                if not self._connection.poll(timeout_s):
+                    return False
+                self._connection.recv()
+            except (EOFError, BrokenPipeError, ConnectionResetError, OSError):
+                return False
+        return True
+
     def stop_motion(self) -> None:
         """Halt the running motion at its next control tick (any thread, never blocks)."""
         self._stop.set()
@@ -201,6 +281,27 @@ class RobotProcess:
         self._process.join(timeout=10)
         if self._process.is_alive():
             self._process.kill()
+
+
+@dataclass(frozen=True, slots=True)
+class _Status:
+    task_id: str
+    activity: RobotActivity
+    location: str | None
+    override: float
+    step: str
+
+
+def _logged(call: Callable[[], None]) -> Callable[[], None]:
+    """Return `call` with its exception logged (a background thread has nobody to raise to)."""
+
+    def run() -> None:
+        try:
+            call()
+        except Exception:
+            _LOG.exception("the robot port's background call failed")
+
+    return run
 
 
 def _crashed(message: str) -> TaskSummary:
@@ -221,6 +322,7 @@ class StationRobotPort:
         now: Callable[[], float],
         schedule: Callable[[float, Callable[[], None]], Any],
         process: RobotProcess | None = None,
+        background: bool = False,
     ) -> None:
         self.catalog = catalog
         self.log = StationLog()
@@ -228,8 +330,18 @@ class StationRobotPort:
         self._schedule = schedule
         self._process = process or RobotProcess(catalog.layout)
         self._worker: tuple[rl.HumanTask, float] | None = None
+        self._worker_x: float | None = None  # where along her lane she was last (m)
+        self._unmodelled = False  # doing a function the robot's world does not model
         self._cancelled: set[str] = set()
         self._halted = False
+        # A live cell must not hold the executive while the robot plans and simulates a task
+        # (a worker's confirmation would wait behind it): one thread talks to the process, in
+        # the order the calls came. A simulated shift stays synchronous, hence deterministic.
+        self._talker = (
+            ThreadPoolExecutor(max_workers=1, thread_name_prefix="soho-robot-port")
+            if background
+            else None
+        )
 
     # --- RobotPort --------------------------------------------------------------------------
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
@@ -251,7 +363,18 @@ class StationRobotPort:
                 ),
             )
             return
-        summary = self._process.execute(robot_task, self._worker_path())
+        worker_path = self._worker_path()
+        self._submit(lambda: self._run(task, feedback, robot_task, worker_path, start))
+
+    def _run(
+        self,
+        task: RobotTaskRequest,
+        feedback: RobotFeedback,
+        robot_task: rl.RobotTask,
+        worker_path: Any,
+        start: float,
+    ) -> None:
+        summary = self._process.execute(robot_task, worker_path)
         self.log.executed.append((task.task_id, summary))
         if summary.tcp_paths:
             trajectory = _display_trajectory(summary)
@@ -259,6 +382,7 @@ class StationRobotPort:
         self._schedule(
             start + summary.duration_s / 2, lambda: self._report_progress(task.task_id, feedback)
         )
+        self._schedule_statuses(task.task_id, feedback, start, summary)
         result = _RESULT_OF_CODE.get(summary.code, RobotResult.FAILED)
         self._schedule(
             start + summary.duration_s,
@@ -278,6 +402,7 @@ class StationRobotPort:
     def worker_started(self, function: str | None, expected_s: float) -> None:
         """Tell the robot the worker began a function (the avatar follows it for SSM)."""
         operation = self.catalog.operations.get(function or "")
+        self._unmodelled = operation is None
         if operation is None:
             self._worker = None
             return
@@ -294,6 +419,7 @@ class StationRobotPort:
     def worker_completed(self, function: str | None) -> None:
         """Apply what the worker's function changed in the station (pieces, pallets, nuts)."""
         self._worker = None
+        self._unmodelled = False
         operation = self.catalog.operations.get(function or "")
         if operation is None:
             return
@@ -301,30 +427,50 @@ class StationRobotPort:
         if kind is rl.TaskKind.PICK_PLACE and operation.iri in self.catalog.pallet_moves:
             if operation.start_location:
                 self._set_piece(operation.start_location, None)
+                self._set_piece(operation.start_location, None, rest=True)  # the rest goes too
             if operation.end_location:
                 self._set_piece(operation.end_location, piece)
                 self._set_tight(operation.end_location, True)  # pallets arrive locked
         elif kind is rl.TaskKind.PICK and operation.location:
             self._set_piece(operation.location, piece)
         elif kind is rl.TaskKind.RELEASE and operation.location:
-            self._set_piece(operation.location, None)
+            # From the pallet's rest when the unmounted piece waits there, else from the seat:
+            # the robot process knows which, as its own release does.
+            self._tell_about("released", operation.location)
         elif kind in (rl.TaskKind.SCREW, rl.TaskKind.UNSCREW) and operation.location:
             self._set_tight(operation.location, kind is rl.TaskKind.SCREW)
+        elif kind is rl.TaskKind.UNMOUNT and operation.location:
+            # The piece goes to the pallet's rest if its type has one (the seat is then free for
+            # the next piece); else it stays loose on the seat, as after the robot's unmount.
+            self._set_tight(operation.location, False)
+            self._tell_about("unmounted", operation.location)
         elif kind is rl.TaskKind.MOUNT and operation.location:
             self._set_piece(operation.location, piece)
 
     def close(self) -> None:
         """End the robot process."""
+        if self._talker is not None:
+            self._talker.shutdown(wait=True, cancel_futures=True)
         self._process.close()
 
+    def _submit(self, call: Callable[[], None]) -> None:
+        if self._talker is None:
+            call()
+        else:
+            self._talker.submit(_logged(call))
+
     # --- internals --------------------------------------------------------------------------
-    def _set_piece(self, location: str, piece: str | None) -> None:
+    def _set_piece(self, location: str, piece: str | None, *, rest: bool = False) -> None:
         if self._reachable(location):
-            self._process.tell("set_piece", location, piece)
+            self._submit(lambda: self._process.tell("set_piece", location, piece, rest))
+
+    def _tell_about(self, event: str, location: str) -> None:
+        if self._reachable(location):
+            self._submit(lambda: self._process.tell(event, location))
 
     def _set_tight(self, location: str, tight: bool) -> None:
         if self._reachable(location):
-            self._process.tell("set_tight", location, tight)
+            self._submit(lambda: self._process.tell("set_tight", location, tight))
 
     def _reachable(self, location: str) -> bool:
         try:
@@ -333,13 +479,78 @@ class StationRobotPort:
             return False
         return True
 
-    def _worker_path(self) -> Any:
+    def _worker_path(self) -> AvatarPath | None:
+        """Return where the worker will be during the next robot task, from its request on
+        (t = 0; the robot process shifts it onto its own clock).
+
+        At work: her task's walk, reach and work from when she started, then a step back from
+        the table when it is expected to end (she reads her next instruction). Between tasks:
+        stepped back. Doing something the robot's world does not model: no prediction (she
+        stays where she was last seen).
+        """
+        lane = self.catalog.layout.worker_lane
+        back_y = lane.y + STEP_BACK_M
         if self._worker is None:
-            return None
-        task, _ = self._worker
+            if self._unmodelled:
+                return None
+            x = self._worker_x if self._worker_x is not None else (lane.x_min + lane.x_max) / 2
+            return AvatarPath((AvatarKeyframe(0.0, AvatarPose(x=x, y=back_y)),))
+        task, started = self._worker
         try:
-            return avatar_motion_for(task, self.catalog.layout)
+            # she walks there from where she stepped back after her last task
+            start = None if self._worker_x is None else AvatarPose(x=self._worker_x, y=back_y)
+            path = avatar_motion_for(
+                task, self.catalog.layout, start=start, start_time=started - self._now()
+            )
         except Exception:
+            return None
+        last = path.keyframes[-1]
+        self._worker_x = last.pose.x
+        away = AvatarKeyframe(
+            last.t + STEP_BACK_M / lane.walking_speed, AvatarPose(x=last.pose.x, y=back_y)
+        )
+        return AvatarPath((*path.keyframes, away))
+
+    def _schedule_statuses(
+        self, task_id: str, feedback: RobotFeedback, start: float, summary: TaskSummary
+    ) -> None:
+        """Replay the task's steps as status reports: moving or working where, and every change
+        of the speed override (zero: stopped by speed-and-separation monitoring)."""
+        offset = start
+        for step in summary.steps:
+            location = self._iri_of(step.location)
+            activity = RobotActivity.MOVING if step.moving else RobotActivity.WORKING
+            changes = step.override_changes or ((0.0, 1.0),)
+            ends = [*(t for t, _ in changes[1:]), step.duration_s]
+            for (delay, override), until in zip(changes, ends, strict=True):
+                state = RobotActivity.STOPPED if override <= 0.0 else activity
+                report = _Status(task_id, state, location, override, step.name)
+                # a robot's controller reports its state continuously: repeat a long-held one
+                at = delay
+                while True:
+                    self._schedule(offset + at, partial(self._report_status, feedback, report))
+                    at += STATUS_HEARTBEAT_S
+                    if at >= until:
+                        break
+            offset += step.duration_s
+
+    def _report_status(self, feedback: RobotFeedback, status: _Status) -> None:
+        if status.task_id in self._cancelled or self._halted:
+            return
+        feedback.status(
+            status.task_id,
+            status.activity,
+            location=status.location,
+            speed_override=status.override,
+            step=status.step,
+        )
+
+    def _iri_of(self, place: str) -> str | None:
+        if not place:
+            return None
+        try:
+            return self.catalog.layout.place(place).iri or None
+        except Exception:  # a step at a place the layout does not know: no location to show
             return None
 
     def _report_progress(self, task_id: str, feedback: RobotFeedback) -> None:

@@ -43,6 +43,23 @@ class ExecutionStatus(StrEnum):
     TIMEOUT = "timeout"  # held up (slowed or stopped) longer than allowed
 
 
+#: How far the speed override must move before a change is reported (see ExecutionReport).
+OVERRIDE_REPORT_STEP = 0.25
+#: A standstill shorter than this is not reported: the monitor ramps every motion up from zero.
+MIN_REPORTED_STOP_S = 0.25
+
+
+def _lasting(changes: list[tuple[float, float]]) -> tuple[tuple[float, float], ...]:
+    """Return the override changes without the standstills shorter than MIN_REPORTED_STOP_S."""
+    kept = []
+    for i, (t, override) in enumerate(changes):
+        following = changes[i + 1][0] if i + 1 < len(changes) else math.inf
+        if override <= 0.0 and following - t < MIN_REPORTED_STOP_S:
+            continue
+        kept.append((t, override))
+    return tuple(kept)
+
+
 @dataclass(frozen=True, slots=True)
 class ControlSettings:
     """Rate, budget and limits of the control loop."""
@@ -75,6 +92,11 @@ class ExecutionReport:
     tcp_path: FloatArray = field(default_factory=lambda: np.empty((0, 3)))
     max_tick_s: float = 0.0  # the longest tick's compute (CPU) time
     mean_tick_s: float = 0.0  # the mean tick compute (CPU) time
+    # (s from the start, override) whenever the override moved by OVERRIDE_REPORT_STEP or
+    # stopped or resumed: what the worker's display shows, without a sample per tick
+    # the least separation measured while the robot was moving (m): what SSM must keep above C
+    min_separation_moving_m: float = math.inf
+    override_changes: tuple[tuple[float, float], ...] = ()
 
     @property
     def end_time_s(self) -> float:
@@ -131,9 +153,11 @@ class ControlLoop:
         ticks = overruns = stops = worker_contacts = 0
         stopped_time = override_sum = max_tick = tick_sum = 0.0
         min_separation = math.inf
+        min_moving = math.inf  # … while the robot moved (the worker may walk up to it at rest)
         previous_override = self._last_override
         overran = False
         tcp: list[FloatArray] = []
+        changes: list[tuple[float, float]] = []
         contacts: tuple[Contact, ...] = ()
         status = ExecutionStatus.COMPLETED
         self._positions[self._finger_slots] = world.finger_positions()
@@ -159,6 +183,8 @@ class ControlLoop:
                         measurements.append(held)
                     closest = min(m.distance_m for m in measurements)
                     min_separation = min(min_separation, closest)
+                    if previous_override > 0.0 and np.any(qd):  # the robot was moving
+                        min_moving = min(min_moving, closest)
                     if closest <= 0.0:
                         worker_contacts += 1
                 # No measurement (worker unobserved) reaches the monitor as None: a stop.
@@ -173,6 +199,13 @@ class ControlLoop:
                     break
             if ticks % settings.record_every == 0:
                 tcp.append(world.link_transform(world.gripper_tcp_link)[:3, 3])
+            if (
+                not changes
+                or abs(override - changes[-1][1]) >= OVERRIDE_REPORT_STEP
+                or (override <= 0.0) != (changes[-1][1] <= 0.0)
+                or (override >= 1.0) != (changes[-1][1] >= 1.0)  # back to (or off) full speed
+            ):
+                changes.append((t - start_time_s, override))
             remaining = nominal - tau
             if override <= 0.0 and remaining > 0.0:
                 stopped_time += dt
@@ -207,6 +240,7 @@ class ControlLoop:
             ticks=ticks,
             overruns=overruns,
             min_separation_m=min_separation,
+            min_separation_moving_m=min_moving,
             safety_stops=stops,
             stopped_time_s=stopped_time,
             mean_override=override_sum / ticks if ticks else 0.0,
@@ -216,4 +250,5 @@ class ControlLoop:
             tcp_path=np.vstack(tcp),
             max_tick_s=max_tick,
             mean_tick_s=tick_sum / ticks if ticks else 0.0,
+            override_changes=_lasting(changes),
         )

@@ -39,6 +39,9 @@ class SkillResult:
     message: str = ""
     min_separation_m: float = math.inf
     safety_stops: int = 0
+    location: str = ""  # the place the step works at (layout name)
+    moving: bool = False  # a planned transit between places (else work at `location`)
+    override_changes: tuple[tuple[float, float], ...] = ()  # (s from the step's start, override)
 
 
 @dataclass(frozen=True, slots=True)
@@ -53,6 +56,7 @@ class RobotTaskResult:
     trajectory: FloatArray = field(default_factory=lambda: np.empty((0, 3)))  # executed TCP (M, 3)
     planned_paths: tuple[FloatArray, ...] = ()  # each planned move's TCP path (K, 3)
     min_separation_m: float = math.inf
+    min_separation_moving_m: float = math.inf  # while the robot moved
     safety_stops: int = 0
     overruns: int = 0
     collisions: tuple[Contact, ...] = ()

@@ -1,0 +1,90 @@
+"""The robot stand-in of live sessions: a tool path over the case study's poses and the
+activity reports (moving, then working at the location) before the outcome."""
+
+from __future__ import annotations
+
+import threading
+
+import soho
+from kbservice.cell.clock import ScaledClock
+from kbservice.cell.standin import StandInRobot, stand_in_geometry, tool_path
+from planner.executive import RobotActivity, RobotResult, RobotTaskRequest
+from planner.executive.ports import PlannedTrajectory
+
+LUS = "https://soho-cell.org/ontologies/lus_cell#"
+
+
+class Recorder:
+    """A RobotFeedback that keeps every report in order."""
+
+    def __init__(self) -> None:
+        self.reports: list[tuple[str, object]] = []
+        self.ended = threading.Event()
+
+    def progress(self, task_id: str, fraction: float) -> None:
+        self.reports.append(("progress", fraction))
+
+    def trajectory(self, task_id: str, trajectory: PlannedTrajectory) -> None:
+        self.reports.append(("trajectory", trajectory))
+
+    def status(
+        self,
+        task_id: str,
+        activity: RobotActivity,
+        *,
+        location: str | None = None,
+        speed_override: float = 1.0,
+        step: str = "",
+    ) -> None:
+        self.reports.append(("status", (activity, location, speed_override)))
+
+    def outcome(
+        self,
+        task_id: str,
+        result: RobotResult,
+        *,
+        code: str = "",
+        measured_s: float | None = None,
+        message: str = "",
+    ) -> None:
+        self.reports.append(("outcome", result))
+        self.ended.set()
+
+
+def test_a_path_rises_travels_and_descends_to_each_point() -> None:
+    path = tool_path((0.0, 0.0, 1.0), ((1.0, 0.0, 0.5),), travel_z=1.5)
+    assert path[0] == (0.0, 0.0, 1.0) and path[-1] == (1.0, 0.0, 0.5)
+    assert max(p[2] for p in path) == 1.5
+
+
+def test_the_stand_in_reports_path_moving_working_then_success(
+    case_study: soho.KnowledgeBase,
+) -> None:
+    geometry = stand_in_geometry(case_study.knowledge())
+    function = LUS + "f_unscrew_1121_p2_robot"
+    assert function in geometry.waypoints and geometry.places[function] == LUS + "position_p2"
+    robot = StandInRobot(ScaledClock(200.0), seed=1, geometry=geometry)
+    request = RobotTaskRequest(
+        task_id="v1-t1",
+        token="t1",
+        component="Robot",
+        agent=LUS + "ur10e",
+        value="unscrew-p2-1121-robot",
+        function=function,
+        plan_version=1,
+        requested_s=0.0,
+        expected_s=20.0,
+        bounds_s=(10.0, 30.0),
+        latest_end_s=60.0,
+    )
+    recorder = Recorder()
+    robot.request(request, recorder)
+    assert recorder.ended.wait(5)
+    kinds = [kind for kind, _ in recorder.reports]
+    assert kinds == ["trajectory", "status", "status", "outcome"]
+    trajectory = recorder.reports[0][1]
+    assert isinstance(trajectory, PlannedTrajectory)
+    assert trajectory.joints == ("tcp_x", "tcp_y", "tcp_z") and len(trajectory.positions) > 2
+    assert recorder.reports[1][1] == (RobotActivity.MOVING, LUS + "position_p2", 1.0)
+    assert recorder.reports[2][1] == (RobotActivity.WORKING, LUS + "position_p2", 1.0)
+    assert recorder.reports[3][1] is RobotResult.SUCCEEDED
