@@ -43,6 +43,10 @@ class SolveOptions:
     warmup: float = 0.1  # CP-SAT deterministic time of the single worker's warm-up phase
 
 
+#: The least deterministic budget left after the warm-up for which the LP-based search runs
+#: first: it needs about 3–8 units to prove a compiled 4-pallet batch (a 40-60 s time limit).
+LP_SEARCH_BUDGET = 8.0
+
 #: Deterministic time per wall-clock second of the default single-worker budget: about what
 #: CP-SAT does in a second on the 2-core benchmark machine under load (0.2–0.4 when idle), so the
 #: deterministic cap, not the clock, usually ends the search.
@@ -257,8 +261,9 @@ def _sequential(
         if best[1] is not None:
             add_hint(pm, best[1])  # the later phases start from the constructed plan
     # Phases: (subsolver, symmetry level, share of the time left). On models the warm-up solves,
-    # the LP-based search goes first: it proves the case study's batches (4 pallets: 4-18 s)
-    # where objective lower-bound search stalls a few percent below the optimum; lower-bound
+    # given a budget for it, the LP-based search goes first: it proves the case study's batches
+    # (4 pallets: 4-22 s) where objective lower-bound search stalls a few percent below the
+    # optimum, but on a short budget it leaves the portfolio too little to improve; lower-bound
     # search then proves assignment-like optima, and CP-SAT's portfolio (with large-neighbourhood
     # search) improves what is left. Models too large for the warm-up skip the LP search (it
     # neither improves their constructed plan nor bounds it well). The portfolio goes first on
@@ -268,7 +273,7 @@ def _sequential(
         ("objective_lb_search", 4, 0.5),
         (None, 2, 1.0),
     ]
-    if not constructed:
+    if not constructed and left >= LP_SEARCH_BUDGET:
         proofs.insert(0, ("default_lp", 2, 0.8))
     if merges > len(pm.vars):
         proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
@@ -376,11 +381,12 @@ def run_stage(
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
     and settles small problems), a constructive first plan if there is none yet, then phases
-    capped by the best plan: CP-SAT's LP-based search (only when the warm-up found a plan; 80 %
-    of what is left), objective lower-bound search (with CP-SAT's symmetry reasoning in search,
-    which identical pallets need; half of what is left) and CP-SAT's portfolio interleaved in
-    the one thread (the rest). Each phase's share is taken both of the wall-clock time and of the
-    deterministic budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
+    capped by the best plan: CP-SAT's LP-based search (only when the warm-up found a plan and
+    at least `LP_SEARCH_BUDGET` deterministic units are left; 80 % of them), objective
+    lower-bound search (with CP-SAT's symmetry reasoning in search, which identical pallets
+    need; half of what is left) and CP-SAT's portfolio interleaved in the one thread (the
+    rest). Each phase's share is taken both of the wall-clock time and of the deterministic
+    budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
     parallel.
     """
     pm.model.minimize(objective.expr)
