@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -11,6 +12,7 @@ from typing import cast
 from ortools.sat.python import cp_model
 
 from planner.domain.plan import Incumbent
+from planner.solve.balance import balanced_choices
 from planner.solve.model import ObjectiveExpression, PlanningModel
 
 
@@ -23,9 +25,15 @@ class SolveOptions:
     search ends by proof rather than by the time limit. With more workers, `deterministic`
     interleaves their strategies in fixed batches (reproducible, slower); without it they race
     (faster on hard instances, not reproducible).
+
+    `deterministic_limit` caps the single worker's search in CP-SAT's deterministic time (units
+    of work that do not depend on the machine's load); None gives `DETERMINISTIC_PER_SECOND`
+    per second of `time_limit`. A search that stops at this cap, not at the wall-clock limit,
+    is reproducible even when it is not proven optimal.
     """
 
     time_limit: float = 10.0
+    deterministic_limit: float | None = None
     seed: int = 0
     workers: int = 1
     deterministic: bool = True
@@ -33,6 +41,16 @@ class SolveOptions:
     max_candidates: int = 50_000
     repair: bool = True
     warmup: float = 0.1  # CP-SAT deterministic time of the single worker's warm-up phase
+
+
+#: The least deterministic budget left after the warm-up for which the LP-based search runs
+#: first: it needs about 3–8 units to prove a compiled 4-pallet batch (a 40-60 s time limit).
+LP_SEARCH_BUDGET = 8.0
+
+#: Deterministic time per wall-clock second of the default single-worker budget: about what
+#: CP-SAT does in a second on the 2-core benchmark machine under load (0.2–0.4 when idle), so the
+#: deterministic cap, not the clock, usually ends the search.
+DETERMINISTIC_PER_SECOND = 0.2
 
 
 @dataclass(frozen=True, slots=True)
@@ -143,13 +161,21 @@ def add_hint(pm: PlanningModel, assignment: Assignment) -> None:
     """Hint the solver with a previous solution (it speeds up the next lexicographic stage)."""
     model = pm.model
     model.clear_hints()  # type: ignore[no-untyped-call]
+    hints: dict[int, tuple[cp_model.IntVar, int]] = {}  # shared variables are hinted once
+
+    def hint(variable: cp_model.IntVar, value: int) -> None:
+        hints.setdefault(variable.index, (variable, value))
+
     for entry, value in zip(pm.vars, assignment.candidates, strict=True):
-        model.add_hint(entry.start, value.start)
-        model.add_hint(entry.end, value.end)
+        hint(entry.start, value.start)
+        hint(entry.end, value.end)
+    for entry, value in zip(pm.vars, assignment.candidates, strict=True):
         for k, literal in enumerate(entry.rules):
             model.add_hint(literal, value.rule == k)
         for target, literal in entry.merges.items():
             model.add_hint(literal, value.merged_into == target)
+    for variable, number in hints.values():
+        model.add_hint(variable, number)
 
 
 _OUTCOMES = {
@@ -176,8 +202,13 @@ def _solver(options: SolveOptions, time_limit: float, subsolver: str | None) -> 
 def _solve(pm: PlanningModel, solver: cp_model.CpSolver, recorder: _Recorder) -> _Result:
     solver.best_bound_callback = recorder.on_bound
     status = solver.solve(pm.model, recorder)
-    if status == cp_model.MODEL_INVALID:  # pragma: no cover - a bug in the model builder
-        raise RuntimeError(f"internal error: CP-SAT rejected the model: {pm.model.validate()}")
+    if status == cp_model.MODEL_INVALID:
+        problem = pm.model.validate()
+        if problem:  # pragma: no cover - a bug in the model builder
+            raise RuntimeError(f"internal error: CP-SAT rejected the model: {problem}")
+        # A valid model CP-SAT's own presolve broke (its symmetry reasoning can build a postsolve
+        # model whose domains overflow int64): this phase found nothing, the others go on.
+        return Outcome.UNKNOWN, None, None, -math.inf
     outcome = _OUTCOMES.get(status, Outcome.UNKNOWN)
     if outcome in (Outcome.OPTIMAL, Outcome.FEASIBLE):
         return (
@@ -205,28 +236,58 @@ def _sequential(
     def remaining() -> float:
         return time_limit - (time.perf_counter() - begun)
 
+    budget = (
+        options.deterministic_limit
+        if options.deterministic_limit is not None
+        else DETERMINISTIC_PER_SECOND * time_limit
+    )
+    spent = 0.0
+
+    def work(solver: cp_model.CpSolver) -> float:
+        """Deterministic time left after `solver`'s run (each phase's cap is a share of it)."""
+        nonlocal spent
+        spent += solver.response_proto.deterministic_time
+        return max(budget - spent, 0.0)
+
     warmup = _solver(options, time_limit, "no_lp")
-    warmup.parameters.max_deterministic_time = options.warmup
+    warmup.parameters.max_deterministic_time = min(options.warmup, budget)
     best = _solve(pm, warmup, recorder)
-    if best[0] is Outcome.UNKNOWN and remaining() > 0.01:
-        best = _merge(best, _first_plan(pm, options, 0.5 * remaining(), recorder))
-    # Objective lower-bound search proves assignment-like optima fast; CP-SAT's own portfolio
-    # (with large-neighbourhood search) improves big schedules and copes with many unification
-    # choices, where it goes first.
+    left = work(warmup)
+    constructed = best[0] is Outcome.UNKNOWN
+    if constructed and remaining() > 0.01 and left > 0:
+        first, result = _first_plan(pm, options, 0.5 * remaining(), recorder, work=0.5 * left)
+        best = _merge(best, result)
+        left = work(first)
+        if best[1] is not None:
+            add_hint(pm, best[1])  # the later phases start from the constructed plan
+    # Phases: (subsolver, symmetry level, share of the time left). On models the warm-up solves,
+    # given a budget for it, the LP-based search goes first: it proves the case study's batches
+    # (4 pallets: 4-22 s) where objective lower-bound search stalls a few percent below the
+    # optimum, but on a short budget it leaves the portfolio too little to improve; lower-bound
+    # search then proves assignment-like optima, and CP-SAT's portfolio (with large-neighbourhood
+    # search) improves what is left. Models too large for the warm-up skip the LP search (it
+    # neither improves their constructed plan nor bounds it well). The portfolio goes first on
+    # models with more unification choices than candidates, where lower-bound search stalls.
     merges = sum(len(v.merges) for v in pm.vars)
-    proofs: list[tuple[str | None, int]] = [("objective_lb_search", 4), (None, 2)]
+    proofs: list[tuple[str | None, int, float]] = [
+        ("objective_lb_search", 4, 0.5),
+        (None, 2, 1.0),
+    ]
+    if not constructed and left >= LP_SEARCH_BUDGET:
+        proofs.insert(0, ("default_lp", 2, 0.8))
     if merges > len(pm.vars):
-        proofs.reverse()
-    for k, (subsolver, symmetry) in enumerate(proofs):
-        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01:
+        proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
+    for subsolver, symmetry, fraction in proofs:
+        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
             break
-        share = remaining() if k == len(proofs) - 1 else 0.5 * remaining()
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
-        proof = _solver(options, share, subsolver)
+        proof = _solver(options, fraction * remaining(), subsolver)
+        proof.parameters.max_deterministic_time = fraction * left
         proof.parameters.symmetry_level = symmetry
         if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
             proof.parameters.interleave_search = True
         result = _solve(pm, proof, recorder)
+        left = work(proof)
         if cap is not None:
             cap.proto.linear.domain[-1] = 2**62  # lift the cap: later stages start afresh
         if result[0] is Outcome.INFEASIBLE and best[1] is not None:
@@ -236,28 +297,60 @@ def _sequential(
 
 
 def _first_plan(
-    pm: PlanningModel, options: SolveOptions, time_limit: float, recorder: _Recorder
-) -> _Result:
-    """Look for any plan with a constructive search: alternatives in order, earliest starts.
+    pm: PlanningModel,
+    options: SolveOptions,
+    time_limit: float,
+    recorder: _Recorder,
+    *,
+    balanced: bool = True,
+    work: float | None = None,
+) -> tuple[cp_model.CpSolver, _Result]:
+    """Look for any plan with a constructive search: a list schedule at earliest starts.
 
-    The search follows a decision strategy (the first alternative of each choice, then each
-    start at its earliest) with light presolve; large compiled batches get their first plan this
-    way in seconds where the general searches may find none within the time limit.
+    The search follows a decision strategy (each choice's alternative, then each start at its
+    earliest) with light presolve; large compiled batches get their first plan this way in
+    seconds where the general searches may find none within the time limit. The alternatives are
+    those of `balanced_choices` (loads spread over positions and agents), or with `balanced`
+    false the first of each choice.
     """
     model = pm.model
-    literals = [cast(cp_model.IntVar, literal) for entry in pm.vars for literal in entry.rules]
+    if balanced:
+        choices = balanced_choices(pm.expansion.candidates, pm.least)
+        literals = [cast(cp_model.IntVar, pm.vars[i].rules[k]) for i, k in choices.items()]
+    else:
+        literals = [cast(cp_model.IntVar, lit) for entry in pm.vars for lit in entry.rules]
     model.add_decision_strategy(literals, cp_model.CHOOSE_FIRST, cp_model.SELECT_MAX_VALUE)
-    model.add_decision_strategy(
-        [entry.start for entry in pm.vars], cp_model.CHOOSE_LOWEST_MIN, cp_model.SELECT_MIN_VALUE
-    )
+    for group in _by_root(pm):
+        model.add_decision_strategy(group, cp_model.CHOOSE_LOWEST_MIN, cp_model.SELECT_MIN_VALUE)
     solver = _solver(options, time_limit, "fixed")
     solver.parameters.stop_after_first_solution = True
     solver.parameters.cp_model_probing_level = 0
     solver.parameters.symmetry_level = 0
+    if work is not None:
+        solver.parameters.max_deterministic_time = work
     try:
-        return _solve(pm, solver, recorder)
+        return solver, _solve(pm, solver, recorder)
     finally:
         model.proto.search_strategy.clear()  # the other phases search their own way
+
+
+def _by_root(pm: PlanningModel) -> list[list[cp_model.IntVar]]:
+    """Return the start variables grouped by the goal or fact each candidate descends from, in
+    the problem's order: scheduled one group after the other, each goal's tokens fit around the
+    earlier goals' (a serial schedule generation scheme, one job at a time)."""
+    candidates = pm.expansion.candidates
+    root = list(range(len(candidates)))
+    for c in candidates:
+        if c.parent is not None:
+            root[c.index] = root[c.parent]
+    groups: dict[int, list[cp_model.IntVar]] = {}
+    seen: set[int] = set()
+    for c in candidates:
+        start = pm.vars[c.index].start
+        if start.index not in seen:  # shared variables once, with the first sharer's goal
+            seen.add(start.index)
+            groups.setdefault(root[c.index], []).append(start)
+    return list(groups.values())
 
 
 def _merge(best: _Result, new: _Result) -> _Result:
@@ -287,10 +380,14 @@ def run_stage(
 
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
-    and settles small problems), a constructive first plan if there is none yet, then
-    two phases capped by the best plan: objective lower-bound search (with CP-SAT's symmetry
-    reasoning in search, which identical pallets need) and CP-SAT's portfolio interleaved in the
-    one thread, each with half the time left. More workers run the portfolio in parallel.
+    and settles small problems), a constructive first plan if there is none yet, then phases
+    capped by the best plan: CP-SAT's LP-based search (only when the warm-up found a plan and
+    at least `LP_SEARCH_BUDGET` deterministic units are left; 80 % of them), objective
+    lower-bound search (with CP-SAT's symmetry reasoning in search, which identical pallets
+    need; half of what is left) and CP-SAT's portfolio interleaved in the one thread (the
+    rest). Each phase's share is taken both of the wall-clock time and of the deterministic
+    budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
+    parallel.
     """
     pm.model.minimize(objective.expr)
     recorder = _Recorder(objective.divisor, started, stage, progress)
