@@ -68,3 +68,40 @@ def test_a_session_with_the_pybullet_robot_finishes_and_reports_what_the_robot_d
         assert order.index("trajectory_planned") < order.index("robot_status")
         last_status = max(i for i, k in enumerate(order) if k == "robot_status")
         assert last_status < order.index("task_completed")
+
+
+def test_a_crash_of_the_robot_process_is_reported_and_the_session_ends_safely(
+    cell: Cell,
+) -> None:
+    import multiprocessing
+    import os
+    import signal
+    import time
+
+    anna = cell.login("anna")
+    started = cell.client.post(
+        "/api/sessions",
+        headers=anna,
+        json={"worker": "worker_anna", "goals": [{"goal": "0218", "count": 1}]},
+    )
+    assert started.status_code == 202, started.text
+    session_id = started.json()["id"]
+    deadline = time.monotonic() + 120
+    robots: list[multiprocessing.Process] = []
+    while time.monotonic() < deadline and not robots:
+        robots = [p for p in multiprocessing.active_children() if p.name == "soho-robot"]
+        time.sleep(0.05)
+    assert robots, "the session started its robot process"
+    os.kill(robots[0].pid, signal.SIGKILL)  # type: ignore[arg-type]
+    final, _, _ = run_session(cell, anna, session_id, timeout_s=600)
+    # the worker was asked for what the robot could no longer do, or the shift stopped saying why
+    assert final["status"] in ("finished", "stopped"), final
+    history = cell.client.get(
+        f"/api/sessions/{session_id}/history", headers=anna, params={"limit": 5000}
+    ).json()
+    failures = [e["data"] for e in history if e["kind"] == "task_failed"]
+    crashed = [f for f in failures if f.get("code") == "process_crashed"]
+    assert crashed, "the robot's next task was reported failed: its process had crashed"
+    assert all("robot process" in f["message"] for f in crashed)
+    assert cell.client.get("/api/health").status_code == 200  # the service itself carried on
+    assert not [p for p in multiprocessing.active_children() if p.name == "soho-robot"]
