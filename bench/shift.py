@@ -154,9 +154,12 @@ def main() -> int:
     for name, by_profile in rows:
         cycle = [statistics.median(s.cycle_time_s for s in by_profile[g]) for g in (False, True)]
         repairs = [statistics.fmean(s.replans for s in by_profile[g]) for g in (False, True)]
-        fewer = (
-            "n/a (no repairs either way)" if repairs[1] == 0 else f"{repairs[0] / repairs[1]:.2f}"
-        )
+        if repairs[1] > 0:
+            fewer = f"{repairs[0] / repairs[1]:.2f}"
+        elif repairs[0] > 0:
+            fewer = f"n/a ({repairs[0]:.2f} per shift personalized, none generic)"
+        else:
+            fewer = "n/a (no repairs either way)"
         print(f"| {name} | {cycle[0] / cycle[1]:.3f} | {fewer} |")
     if args.robot == "station":
         print()
