@@ -163,17 +163,26 @@ def main() -> int:
         print(f"| {name} | {cycle[0] / cycle[1]:.3f} | {fewer} |")
     if args.robot == "station":
         print()
-        print("| worker | profile | robot busy s | safety stops | min separation m |")
-        print("|---|---|---:|---:|---:|")
+        print(
+            "| worker | profile | robot busy s | safety stops | min separation while the robot "
+            "moved m | min separation, robot at rest too m |"
+        )
+        print("|---|---|---:|---:|---:|---:|")
         for name, by_profile in rows:
             for generic in (False, True):
                 shifts = by_profile[generic]
                 busy = [sum(u.busy_s for u in s.usage if u.kind.value == "robot") for s in shifts]
                 stops = [float(s.safety_stops or 0) for s in shifts]
                 seen = [s.min_separation_m for s in shifts if s.min_separation_m is not None]
+                moving = [
+                    s.min_separation_moving_m
+                    for s in shifts
+                    if s.min_separation_moving_m is not None
+                ]
                 print(
                     f"| {name} | {'generic' if generic else 'personalized'} | {cell(busy)} "
-                    f"| {cell(stops, 0)} | {min(seen, default=float('nan')):.3f} |"
+                    f"| {cell(stops, 0)} | {min(moving, default=float('nan')):.3f} "
+                    f"| {min(seen, default=float('nan')):.3f} |"
                 )
     print()
     print("| worker | profile | repairs by trigger (all seeds) |")
