@@ -107,7 +107,7 @@ def test_a_twenty_pallet_shift_completes_and_its_report_matches_its_plans(
         separations = [t["min_separation_m"] for t in robot_tasks if t["min_separation_m"]]
         seen = min(separations, default=math.inf)
         if report["min_separation_m"] is not None:
-            assert report["min_separation_m"] <= seen + 1e-6  # retried attempts count too
+            assert report["min_separation_m"] <= seen + 1e-4  # rounded; retried attempts count too
         moving = report["min_separation_moving_m"]
         # while the robot moved, SSM kept the worker farther than C
         assert moving is None or moving > INTRUSION_DISTANCE_M
