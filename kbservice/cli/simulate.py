@@ -26,7 +26,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from kbservice.cli.main import EXIT_OK, CliError
 
@@ -342,7 +342,7 @@ def run_prepared_shift(
     PyBullet station's (`station`) or a stand-in sampling within the plan's bounds."""
     from kbservice.cli.shift_report import TaskRecorder, batch_timeline
     from kbservice.learning import PerformanceLearner
-    from kbservice.robotics.wiring import follow_worker
+    from kbservice.robotics.wiring import follow_worker, function_of
     from planner.executive import (
         ExecutionLog,
         Executive,
@@ -382,7 +382,7 @@ def run_prepared_shift(
         options=ExecutiveOptions(
             no_show_timeout_s=faults.no_show_timeout_s, replan_time_limit_s=replan_time_limit_s
         ),
-        function_of=_traced(compiled),
+        function_of=function_of(compiled.trace),
     )
     recorder = TaskRecorder(number)
     executive.bus.subscribe(recorder)
@@ -391,7 +391,7 @@ def run_prepared_shift(
     learner = None
     if learn:
         learner = PerformanceLearner(
-            kb, shift_start=datetime.now(UTC), function_of=_traced(compiled)
+            kb, shift_start=datetime.now(UTC), function_of=function_of(compiled.trace)
         )
         executive.bus.subscribe(learner)
     execution_log = ExecutionLog(log) if log is not None else None
@@ -538,19 +538,6 @@ def simulate_shift(
         tasks=tuple(t for r in runs for t in r.tasks),
         timelines=tuple(r.timeline for r in runs),
     )
-
-
-def _traced(compiled: CompilationResult) -> Any:
-    from compiler import TraceKind
-
-    def function_of(component: str, value: str) -> str | None:
-        try:
-            iris = compiled.trace.iris_of(TraceKind.VALUE, f"{component}.{value}")
-        except KeyError:
-            return None
-        return iris[0] if iris else None
-
-    return function_of
 
 
 # -- the command -------------------------------------------------------------------------------

@@ -312,7 +312,7 @@ class StationRobotPort:
     """`RobotPort` on the simulated station: one robot task at a time, reported on `clock`.
 
     `schedule(when, callback)` runs a callback at executive time `when`: `SimulatedClock.call_at`
-    for a simulated shift, a timer thread for a live cell (`wall_schedule`).
+    for a simulated shift, a timer thread for a live cell (`wiring.scaled_schedule`).
     """
 
     def __init__(
@@ -579,15 +579,3 @@ def _display_trajectory(summary: TaskSummary) -> PlannedTrajectory:
     count = max(len(points), 1)
     times = tuple(summary.duration_s * i / max(count - 1, 1) for i in range(count))
     return PlannedTrajectory(("tcp_x", "tcp_y", "tcp_z"), times, tuple(points))
-
-
-def wall_schedule(now: Callable[[], float]) -> Callable[[float, Callable[[], None]], Any]:
-    """Return a scheduler that runs callbacks at wall-clock executive times (timer threads)."""
-
-    def schedule(when: float, callback: Callable[[], None]) -> threading.Timer:
-        timer = threading.Timer(max(0.0, when - now()), callback)
-        timer.daemon = True
-        timer.start()
-        return timer
-
-    return schedule

@@ -12,12 +12,13 @@ from pathlib import Path
 
 import pytest
 
+from robot.safety.parameters import SSMParameters
 from tests.support_cli import run_soho
 
 pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
 
-#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring (robot.safety).
-INTRUSION_DISTANCE_M = 0.15
+#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring.
+INTRUSION_DISTANCE_M = SSMParameters().intrusion_distance_m
 AGENT_COMPONENTS = {"Worker", "Cobot"}
 
 

@@ -10,14 +10,15 @@ from pathlib import Path
 
 import pytest
 
+from robot.safety.parameters import SSMParameters
 from tests.kbservice.conftest import cell_settings
 from tests.kbservice.support import Cell, start_cell
 from tests.kbservice.test_e2e import run_session
 
 pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
 LUS = "https://soho-cell.org/ontologies/lus_cell#"
-#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring (robot.safety).
-INTRUSION_DISTANCE_M = 0.15
+#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring.
+INTRUSION_DISTANCE_M = SSMParameters().intrusion_distance_m
 
 
 @pytest.fixture(scope="module")

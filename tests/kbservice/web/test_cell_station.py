@@ -14,14 +14,15 @@ from pathlib import Path
 import pytest
 from playwright.sync_api import Browser, Response
 
+from robot.safety.parameters import SSMParameters
 from tests.kbservice.conftest import cell_settings
 from tests.kbservice.support import Cell, start_cell
 from tests.kbservice.web.support import device, log_in, session_of
 
 pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
 
-#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring (robot.safety).
-INTRUSION_DISTANCE_M = 0.15
+#: C, the intrusion distance of ISO/TS 15066 speed-and-separation monitoring.
+INTRUSION_DISTANCE_M = SSMParameters().intrusion_distance_m
 #: Session seconds per wall second: the robot's simulation (about 20x real time) stays ahead.
 TIME_SCALE = 6.0
 BATCH = {"0218": 2, "1121": 2}

@@ -567,7 +567,7 @@ def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
         plan,
         domain,
         problem,
-        human=Human(),
+        human=TimerWorker(),
         robot=Robot(),
         clock=WallClock(),
         replanner=solver,
@@ -581,22 +581,25 @@ def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
     assert halted[0].startswith("robot.halt") and "executive" not in halted[0]
 
 
-def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
+def fast_station() -> tuple[Domain, Problem, Plan]:
+    """Return a one-pallet station whose time unit is 10 ms (wall-clock shifts in a second)."""
     domain, problem = station(1)
-    domain = type(domain)(
-        **{
-            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
-            "time_unit_seconds": 0.01,
-        }
-    )
-    plan = solver(domain, problem)
+    domain = replace(domain, time_unit_seconds=0.01)
+    return domain, problem, solver(domain, problem)
 
-    class Human:
-        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
-            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
 
-        def cancel(self, task_id: str, *, reason: str) -> None:
-            pass
+class TimerWorker:
+    """A worker on the wall clock: each task completed after its expected duration."""
+
+    def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+        threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
+
+    def cancel(self, task_id: str, *, reason: str) -> None:
+        pass
+
+
+def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
+    domain, problem, plan = fast_station()
 
     class Robot:
         def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
@@ -614,7 +617,7 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
         plan,
         domain,
         problem,
-        human=Human(),
+        human=TimerWorker(),
         robot=Robot(),
         clock=WallClock(),
         replanner=solver,
@@ -626,21 +629,7 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
 
 
 def test_robot_status_reports_become_events_in_order_with_the_override_clamped() -> None:
-    domain, problem = station(1)
-    domain = type(domain)(
-        **{
-            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
-            "time_unit_seconds": 0.01,
-        }
-    )
-    plan = solver(domain, problem)
-
-    class Human:
-        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
-            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
-
-        def cancel(self, task_id: str, *, reason: str) -> None:
-            pass
+    domain, problem, plan = fast_station()
 
     class Robot:
         def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
@@ -658,7 +647,13 @@ def test_robot_status_reports_become_events_in_order_with_the_override_clamped()
             pass
 
     executive = Executive(
-        plan, domain, problem, human=Human(), robot=Robot(), clock=WallClock(), replanner=solver
+        plan,
+        domain,
+        problem,
+        human=TimerWorker(),
+        robot=Robot(),
+        clock=WallClock(),
+        replanner=solver,
     )
     statuses: list[RobotStatusChanged] = []
     executive.bus.subscribe(
@@ -681,21 +676,7 @@ def test_robot_status_reports_become_events_in_order_with_the_override_clamped()
 def test_a_late_robot_that_keeps_reporting_is_waited_for_a_silent_one_abandoned(
     reporting: bool,
 ) -> None:
-    domain, problem = station(1)
-    domain = type(domain)(
-        **{
-            **{f: getattr(domain, f) for f in domain.__dataclass_fields__},
-            "time_unit_seconds": 0.01,
-        }
-    )
-    plan = solver(domain, problem)
-
-    class Human:
-        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
-            threading.Timer(task.expected_s, feedback.completed, (task.task_id,)).start()
-
-        def cancel(self, task_id: str, *, reason: str) -> None:
-            pass
+    domain, problem, plan = fast_station()
 
     class SlowRobot:
         """Takes over twice its upper bound (held by the worker's presence, say)."""
@@ -723,7 +704,7 @@ def test_a_late_robot_that_keeps_reporting_is_waited_for_a_silent_one_abandoned(
         plan,
         domain,
         problem,
-        human=Human(),
+        human=TimerWorker(),
         robot=SlowRobot(),
         clock=WallClock(),
         replanner=solver,
