@@ -15,11 +15,11 @@ Free/Busy alternate. Goal, level, Idle, Free and Busy values last [1, +INF].
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 
 import soho
 from compiler.annotations import build_annotations
-from compiler.assignment import AgentLine, Assignments
+from compiler.assignment import AgentLine, Assignments, FunctionUse
 from compiler.durations import Estimate, WorkerDurations, robot_estimate
 from compiler.errors import DurationError, RequestError, short
 from compiler.locations import LocationLine, Occupancy
@@ -92,6 +92,7 @@ class Layout:
         self.structures = tuple(self._feasible_part(s) for s in structures)
         self._report_dropped()
         self._name_components()
+        self.holders = self._find_holders()
         self._name_agent_values()
         self._check_support()
         self.norms: dict[Iri, NormPlan] = {}
@@ -255,7 +256,8 @@ class Layout:
             else (sum(o for o in omegas if o is not None) / len(omegas) if omegas else 0.5)
         )
 
-    def _check_support(self) -> None:
+    def _supportive_uses(self) -> Iterator[tuple[Iri, FunctionUse, FunctionUse]]:
+        """Yield (task, holder, held) for every alternative of the supportive tasks in a plan."""
         seen: set[Iri] = set()
         for structure in self.structures:
             for iri in structure.order:
@@ -266,24 +268,45 @@ class Layout:
                 seen.add(iri)
                 for alternative in self.assignments.simple.get(iri, ()):
                     link = alternative.links[0]
-                    holder, held = alternative.uses[link.source], alternative.uses[link.target]
-                    upper = self._bounds[holder.agent.iri, holder.function][0].upper
-                    needed = self._bounds[held.agent.iri, held.function][0].upper
-                    if upper is not None and needed is not None and upper < needed:
-                        self.diagnostics.append(
-                            CompileDiagnostic(
-                                Severity.WARNING,
-                                DiagnosticCode.SUPPORT_TOO_SHORT,
-                                f"in supportive task {short(iri)}, {short(holder.function)} "
-                                f"(at most {upper} time units) must contain "
-                                f"{short(held.function)}, which may take {needed}: no plan "
-                                "covers the worst case of the supported function",
-                                (iri, holder.function, held.function),
-                                hint=f"give {holder.function} a hasDuration and uncertainty "
-                                "that cover the supported function",
-                            )
-                        )
-                        break
+                    yield iri, alternative.uses[link.source], alternative.uses[link.target]
+
+    def _find_holders(self) -> set[tuple[Iri, Iri]]:
+        """Return the (robot, function) pairs that support a function: they hold until released.
+
+        A robot that holds a piece while the worker works on it cannot know when the worker is
+        done, so the cell ends its hold: such a value is controllable and has no upper bound
+        (the executive releases the robot when the supported function has ended). With the
+        robot's own ±u bounds instead, a short hold could end while the worker still inspects,
+        and no schedule could be dynamically controllable.
+        """
+        return {
+            (holder.agent.iri, holder.function)
+            for _, holder, _ in self._supportive_uses()
+            if holder.agent.kind is soho.AgentKind.ROBOT
+        }
+
+    def _check_support(self) -> None:
+        warned: set[Iri] = set()
+        for iri, holder, held in self._supportive_uses():
+            if iri in warned or (holder.agent.iri, holder.function) in self.holders:
+                continue
+            upper = self._bounds[holder.agent.iri, holder.function][0].upper
+            needed = self._bounds[held.agent.iri, held.function][0].upper
+            if upper is not None and needed is not None and upper < needed:
+                warned.add(iri)
+                self.diagnostics.append(
+                    CompileDiagnostic(
+                        Severity.WARNING,
+                        DiagnosticCode.SUPPORT_TOO_SHORT,
+                        f"in supportive task {short(iri)}, {short(holder.function)} "
+                        f"(at most {upper} time units) must contain "
+                        f"{short(held.function)}, which may take {needed}: no plan "
+                        "covers the worst case of the supported function",
+                        (iri, holder.function, held.function),
+                        hint=f"give {holder.function} a hasDuration and uncertainty "
+                        "that cover the supported function",
+                    )
+                )
 
     # --- units ----------------------------------------------------------------------------
     def units_up(self, seconds: float) -> int:
@@ -371,7 +394,10 @@ class Layout:
                 )
                 bounds = Bounds(bounds.lower, horizon)
                 nominal = min(nominal, horizon)
-            values.append(Value(name, bounds, controllability, (Successor(IDLE),), nominal=nominal))
+            own = controllability
+            if (agent.iri, function) in self.holders:
+                own, bounds = Controllability.CONTROLLABLE, Bounds(bounds.lower, None)
+            values.append(Value(name, bounds, own, (Successor(IDLE),), nominal=nominal))
         names = [v.name for v in values]
         values.append(Value(IDLE, _ANY, successors=tuple(Successor(n) for n in names)))
         return StateVariable(

@@ -116,6 +116,10 @@ class StandInRobot:
         self._rng = random.Random(seed)
         self._lock = threading.Lock()
         self._timers: dict[str, tuple[threading.Timer, RobotFeedback]] = {}
+        # until-released tasks: those holding (feedback, clock at the request) and those
+        # released before they reached their hold
+        self._holding: dict[str, tuple[RobotFeedback, float]] = {}
+        self._released_early: set[str] = set()
         self._geometry = geometry
         self._tool: Point | None = geometry.home if geometry else None
 
@@ -154,8 +158,10 @@ class StandInRobot:
 
     def request(self, task: RobotTaskRequest, feedback: RobotFeedback) -> None:
         """Start the task: its path and "moving" are reported now, "working" after the moving
-        share of the sampled duration, the outcome at its end."""
-        duration = self.duration_of(task)
+        share of the sampled duration, the outcome at its end (an until-released task reaches
+        its hold after its least duration and reports when released)."""
+        begun = self._clock.now()
+        duration = task.bounds_s[0] if task.until_released else self.duration_of(task)
         trajectory = self.trajectory_of(task, duration)
         if trajectory is not None:
             feedback.trajectory(task.task_id, trajectory)
@@ -180,7 +186,16 @@ class StandInRobot:
             with self._lock:
                 if self._timers.pop(task.task_id, None) is None:
                     return  # cancelled or halted meanwhile
-            feedback.outcome(task.task_id, RobotResult.SUCCEEDED, code="OK", measured_s=duration)
+                if task.until_released and task.task_id not in self._released_early:
+                    self._holding[task.task_id] = (feedback, begun)
+                    return
+                self._released_early.discard(task.task_id)
+            feedback.outcome(
+                task.task_id,
+                RobotResult.SUCCEEDED,
+                code="OK",
+                measured_s=self._clock.now() - begun if task.until_released else duration,
+            )
 
         timer = threading.Timer(self._clock.wall_delay(duration), done)
         timer.daemon = True
@@ -192,13 +207,32 @@ class StandInRobot:
         """Withdraw a task that has not finished."""
         with self._lock:
             entry = self._timers.pop(task_id, None)
+            self._holding.pop(task_id, None)
+            self._released_early.discard(task_id)
         if entry is not None:
             entry[0].cancel()
+
+    def release(self, task_id: str) -> None:
+        """End a hold: the outcome follows now, or when the task reaches its hold."""
+        with self._lock:
+            held = self._holding.pop(task_id, None)
+            if held is None:
+                if task_id in self._timers:
+                    self._released_early.add(task_id)
+                return
+        feedback, begun = held
+        feedback.outcome(
+            task_id, RobotResult.SUCCEEDED, code="OK", measured_s=self._clock.now() - begun
+        )
 
     def halt(self) -> None:
         """Stop every motion now; running tasks end in a protective stop."""
         with self._lock:
             running, self._timers = self._timers, {}
+            holding, self._holding = self._holding, {}
+            self._released_early.clear()
         for task_id, (timer, feedback) in running.items():
             timer.cancel()
+            feedback.outcome(task_id, RobotResult.PROTECTIVE_STOP, code="HALT", message="halted")
+        for task_id, (feedback, _) in holding.items():
             feedback.outcome(task_id, RobotResult.PROTECTIVE_STOP, code="HALT", message="halted")

@@ -18,7 +18,7 @@ import multiprocessing.connection
 import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from typing import Any
 
@@ -35,6 +35,9 @@ from robot.scene.avatar import AvatarKeyframe, AvatarPath, AvatarPose, avatar_mo
 
 _LOG = logging.getLogger(__name__)
 
+#: The name of a skill's hold step begins with this (`robot.skills.steps.describe`): an
+#: until-released task is shown holding there until the executive releases it.
+HOLD_STEP = "hold the piece"
 #: How often an unchanged status is reported again (s): the executive then knows a robot held
 #: by the worker's presence is alive (late, not stuck).
 STATUS_HEARTBEAT_S = 5.0
@@ -304,6 +307,29 @@ def _logged(call: Callable[[], None]) -> Callable[[], None]:
     return run
 
 
+@dataclass(frozen=True, slots=True)
+class _Hold:
+    """An until-released task holding: what to report once it is released."""
+
+    task_id: str
+    feedback: RobotFeedback
+    summary: TaskSummary
+    start: float
+    after: tuple[StepSummary, ...]  # the steps after the hold: letting go, retreating
+    result: RobotResult
+
+    @property
+    def rest_s(self) -> float:
+        """Return how long the steps after the hold take (simulated seconds)."""
+        return sum(step.duration_s for step in self.after)
+
+
+def _hold_split(steps: tuple[StepSummary, ...]) -> int | None:
+    """Return the index of the first step after the (last) hold, None without a hold step."""
+    holds = [i for i, step in enumerate(steps) if step.name.startswith(HOLD_STEP)]
+    return holds[-1] + 1 if holds else None
+
+
 def _crashed(message: str) -> TaskSummary:
     return TaskSummary("process_crashed", 0.0, message, (), float("inf"), 0, 0, 0.0)
 
@@ -334,6 +360,11 @@ class StationRobotPort:
         self._unmodelled = False  # doing a function the robot's world does not model
         self._cancelled: set[str] = set()
         self._halted = False
+        # until-released tasks: the rest of each one holding (its steps after the hold), and
+        # the releases that came before the robot reached its hold
+        self._holds: dict[str, _Hold] = {}
+        self._released_early: set[str] = set()
+        self._hold_lock = threading.Lock()
         # A live cell must not hold the executive while the robot plans and simulates a task
         # (a worker's confirmation would wait behind it): one thread talks to the process, in
         # the order the calls came. A simulated shift stays synchronous, hence deterministic.
@@ -382,21 +413,65 @@ class StationRobotPort:
         self._schedule(
             start + summary.duration_s / 2, lambda: self._report_progress(task.task_id, feedback)
         )
-        self._schedule_statuses(task.task_id, feedback, start, summary)
         result = _RESULT_OF_CODE.get(summary.code, RobotResult.FAILED)
+        split = _hold_split(summary.steps) if task.until_released else None
+        if split is not None and result is RobotResult.SUCCEEDED:
+            # Simulated through its hold; the display keeps it holding until the release, then
+            # replays the letting go and the retreat from there.
+            before, after = summary.steps[:split], summary.steps[split:]
+            self._schedule_statuses(task.task_id, feedback, start, before)
+            hold = _Hold(task.task_id, feedback, summary, start, after, result)
+            with self._hold_lock:
+                early = task.task_id in self._released_early
+                self._released_early.discard(task.task_id)
+                if not early:
+                    self._holds[task.task_id] = hold
+            if early:
+                self._let_go(hold)
+            return
+        self._schedule_statuses(task.task_id, feedback, start, summary.steps)
         self._schedule(
             start + summary.duration_s,
             lambda: self._report_outcome(task.task_id, feedback, result, summary),
         )
 
+    def release(self, task_id: str) -> None:
+        """End a hold: the robot lets go and retreats now (or when it reaches the hold)."""
+        with self._hold_lock:
+            hold = self._holds.pop(task_id, None)
+            if hold is None:
+                self._released_early.add(task_id)
+                return
+        self._let_go(hold)
+
+    def _let_go(self, hold: _Hold) -> None:
+        held_from = hold.start + sum(s.duration_s for s in hold.summary.steps) - hold.rest_s
+        at = max(self._now(), held_from)
+        self._schedule_statuses(hold.task_id, hold.feedback, at, hold.after)
+        summary = replace(hold.summary, duration_s=at + hold.rest_s - hold.start)
+        self._schedule(
+            at + hold.rest_s,
+            lambda: self._report_outcome(hold.task_id, hold.feedback, hold.result, summary),
+        )
+
     def cancel(self, task_id: str, *, reason: str) -> None:
         """Withdraw a task: its pending reports are dropped."""
         self._cancelled.add(task_id)
+        with self._hold_lock:
+            self._holds.pop(task_id, None)
+            self._released_early.discard(task_id)
 
     def halt(self) -> None:
         """Stop the robot's motion now; pending reports are dropped."""
         self._halted = True
+        with self._hold_lock:
+            holding, self._holds = self._holds, {}
+            self._released_early.clear()
         self._process.stop_motion()
+        for hold in holding.values():  # a hold ends in the stop like any other motion
+            hold.feedback.outcome(
+                hold.task_id, RobotResult.PROTECTIVE_STOP, code="HALT", message="halted"
+            )
 
     # --- the worker's side of the station ---------------------------------------------------
     def worker_started(self, function: str | None, expected_s: float) -> None:
@@ -512,12 +587,16 @@ class StationRobotPort:
         return AvatarPath((*path.keyframes, away))
 
     def _schedule_statuses(
-        self, task_id: str, feedback: RobotFeedback, start: float, summary: TaskSummary
+        self,
+        task_id: str,
+        feedback: RobotFeedback,
+        start: float,
+        steps: tuple[StepSummary, ...],
     ) -> None:
         """Replay the task's steps as status reports: moving or working where, and every change
         of the speed override (zero: stopped by speed-and-separation monitoring)."""
         offset = start
-        for step in summary.steps:
+        for step in steps:
             location = self._iri_of(step.location)
             activity = RobotActivity.MOVING if step.moving else RobotActivity.WORKING
             changes = step.override_changes or ((0.0, 1.0),)

@@ -274,8 +274,17 @@ class Executive:
         progress = True
         while progress and not self._stopping() and self._repair is None:
             progress = False
+            # ends a port reports: what must not precede them waits for the report (executing
+            # it now would force a controllable task's end to this instant)
+            awaited = {
+                index.tokens[t.token].end_point
+                for t in self._tasks.values()
+                if t.token in index.tokens
+            }
             for point in dispatcher.enabled(now_u):
-                if point in refused:
+                if point in refused or (
+                    point not in awaited and awaited & dispatcher.pending_before(point)
+                ):
                     continue
                 token_id = index.point_of_token.get(point)
                 token = index.tokens.get(token_id) if token_id is not None else None
@@ -322,6 +331,7 @@ class Executive:
             value=value,
             function=run.index.instruction_key(token.component, token.value),
             requested_at=self._time.seconds(now_u),
+            until_released=run.holds_until_released(token, agent.kind),
         )
         self._tasks[task.task_id] = task
         self._task_of_token[token.id] = task.task_id
@@ -354,6 +364,8 @@ class Executive:
     def _check_timers(self) -> None:
         now, now_u = self._clock.now(), self._now_u()
         for task in list(self._tasks.values()):
+            if self._run.release_due(task, now_u):
+                self._release(task)
             no_show, overrun, hold = self._deadlines(task)
             if hold is not None and now_u + _EPS >= hold:
                 token = self._run.index.tokens[task.token]
@@ -370,9 +382,28 @@ class Executive:
             if now_u + _EPS >= due:
                 self._observe(point, due)
 
+    def _release(self, task: OpenTask) -> None:
+        """End a robot's hold: what it supported is over (the robot then reports its outcome)."""
+        task.released = True
+        try:
+            self._robot.release(task.task_id)
+        except Exception as error:
+            self._halt(
+                StopCause.PORT_ERROR,
+                f"the robot port raised on releasing task {task.task_id}: "
+                f"{type(error).__name__}: {error}",
+                "executive",
+            )
+
     def _next_wake(self) -> float:
         wake, now_u, seconds = math.inf, self._now_u(), self._time.seconds
         for task in self._tasks.values():
+            if task.until_released and not task.released and task.token in self._run.index.tokens:
+                token = self._run.index.tokens[task.token]
+                if token.start_point in self._run.dispatcher.executed:
+                    earliest = self._run.earliest_end(token)
+                    if earliest > now_u + _EPS:
+                        wake = min(wake, seconds(earliest))
             no_show, overrun, hold = self._deadlines(task)
             if no_show is not None:
                 wake = min(wake, no_show)

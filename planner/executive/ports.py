@@ -47,7 +47,14 @@ class HumanTaskRequest(TaskRequest):
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class RobotTaskRequest(TaskRequest):
-    """A task for a robot: its skill is named by `value` (and `function`, when traced)."""
+    """A task for a robot: its skill is named by `value` (and `function`, when traced).
+
+    `until_released`: the task has no end of its own (a controllable value without an upper
+    bound, such as holding a piece while the worker inspects it): the robot does its skill up to
+    the hold and keeps holding until `RobotPort.release`; it then lets go and reports its outcome.
+    """
+
+    until_released: bool = False
 
 
 class RobotResult(StrEnum):
@@ -147,6 +154,13 @@ class RobotPort(Protocol):
 
     def cancel(self, task_id: str, *, reason: str) -> None:
         """Withdraw a task that has not finished (after a replan)."""
+
+    def release(self, task_id: str) -> None:
+        """End the hold of an `until_released` task (it then finishes and reports its outcome).
+
+        Must return promptly; a release of a task that is not holding (not yet there, finished,
+        unknown) is ignored, and one that arrives before the hold ends it as soon as it begins.
+        """
 
     def halt(self) -> None:
         """Stop all motion now (a protective stop). Callable from any thread; must not block."""

@@ -34,6 +34,8 @@ class OpenTask:
     started_at: float | None = None
     completed_at: float | None = None  # a completion the plan cannot take yet
     hold_until_u: float | None = None
+    until_released: bool = False  # the robot holds until the executive releases it
+    released: bool = False
     overruns: int = 0
     silent_overruns: int = 0  # overruns with no report from the port since the one before
     reported: bool = False  # a progress or status report since the last overrun
@@ -214,8 +216,12 @@ class RunningPlan:
         unit = time.unit_s
         lower, upper = self.duration_bounds(token)
         latest = self.dispatcher.window(token.end_point)[1]
+        fields: dict[str, bool] = {}
+        if task.kind is AgentKind.ROBOT:
+            fields["until_released"] = task.until_released
         request_type = HumanTaskRequest if task.kind is AgentKind.HUMAN else RobotTaskRequest
         return request_type(
+            **fields,
             task_id=task.task_id,
             token=token.id,
             component=token.component,
@@ -228,6 +234,24 @@ class RunningPlan:
             bounds_s=(lower * unit, None if math.isinf(upper) else upper * unit),
             latest_end_s=None if math.isinf(latest) else time.since_start(time.seconds(latest)),
         )
+
+    def holds_until_released(self, token: PlanToken, kind: AgentKind) -> bool:
+        """Return whether a task has no end of its own: a robot value that is controllable and
+        unbounded above (the executive ends it by releasing the robot)."""
+        if kind is not AgentKind.ROBOT or self.contingent(token.end_point):
+            return False
+        value = self.index.value(token)
+        return not value.controllability.contingent and value.duration.upper is None
+
+    def release_due(self, task: OpenTask, now_u: float) -> bool:
+        """Return whether an unreleased hold may end now: its end is enabled (what it supports
+        has ended) and its least duration has passed."""
+        if not task.until_released or task.released or task.completed_at is not None:
+            return False
+        token = self.index.tokens.get(task.token)
+        if token is None or token.start_point not in self.dispatcher.executed:
+            return False
+        return now_u + _EPS >= self.earliest_end(token) and not self.waits_for_others(token, now_u)
 
     def deadlines(
         self, task: OpenTask, no_show_timeout_s: float

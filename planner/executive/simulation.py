@@ -222,6 +222,8 @@ class SimulatedRobot:
         self.executions: list[SimulatedExecution] = []
         self.halted_at: list[float] = []
         self.cancelled: list[str] = []
+        self.released: list[str] = []
+        self._holds: dict[str, tuple[float, float, RobotResponse, RobotFeedback]] = {}
 
     def respond(self, task: RobotTaskRequest) -> RobotResponse:
         """Return the outcome of `task` (scripted, else sampled)."""
@@ -268,6 +270,12 @@ class SimulatedRobot:
                 now + response.duration_s / 2, lambda: feedback.progress(task.task_id, 0.5)
             )
         )
+        if task.until_released and response.result is RobotResult.SUCCEEDED:
+            # it reaches its hold after its sampled duration (at least its least one) and lets
+            # go when released: the outcome waits for `release`
+            ready = now + max(response.duration_s, task.bounds_s[0])
+            self._holds[task.task_id] = (now, ready, response, feedback)
+            return
         calls.append(
             self.clock.call_at(
                 now + response.duration_s,
@@ -280,15 +288,34 @@ class SimulatedRobot:
             )
         )
 
+    def release(self, task_id: str) -> None:
+        """End a hold: the outcome follows now, or when the robot reaches the hold if later."""
+        held = self._holds.pop(task_id, None)
+        if held is None:
+            return
+        begun, ready, response, feedback = held
+        self.released.append(task_id)
+        at = max(self.clock.now(), ready)
+        self._scheduled.setdefault(task_id, []).append(
+            self.clock.call_at(
+                at,
+                lambda: feedback.outcome(
+                    task_id, response.result, code=response.code, measured_s=at - begun
+                ),
+            )
+        )
+
     def cancel(self, task_id: str, *, reason: str) -> None:
         """Abort a task (its pending reports are not sent)."""
         self.cancelled.append(task_id)
+        self._holds.pop(task_id, None)
         for call in self._scheduled.pop(task_id, ()):
             call.cancel()
 
     def halt(self) -> None:
         """Stop all motion: every pending report is dropped."""
         self.halted_at.append(self.clock.now())
+        self._holds.clear()
         for calls in self._scheduled.values():
             for call in calls:
                 call.cancel()

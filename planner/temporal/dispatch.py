@@ -106,6 +106,14 @@ class Dispatcher:
         """Return the controllable points that may be executed at time `now`, in network order."""
         return [p for p in self._candidates() if self._blocker(p, now) is None]
 
+    def pending_before(self, point: str) -> set[str]:
+        """Return the pending points that must happen no later than `point`."""
+        i = self._index[point]
+        row = self._d[i, : self._zero]
+        first = self._pending & (row <= 0)
+        first[i] = False
+        return {self._names[j] for j in np.flatnonzero(first)}
+
     def next_deadline(self) -> float:
         """Return the latest time by which some pending controllable point must be executed."""
         deadlines = [self.window(p)[1] for p in self._candidates()]

@@ -10,6 +10,7 @@ import pytest
 
 import compiler
 import soho
+from planner.domain import Controllability
 from tests.compiler.cells import CellBuilder, iri, station
 from tests.compiler.rules_view import kinds, relations, rules_of
 
@@ -92,13 +93,27 @@ def test_a_sequential_hrc_task_takes_its_order_from_a_precedence_over_its_functi
     assert kinds(rule, "BEFORE") == {("f-r", "f-h")}
 
 
-def test_a_supportive_task_whose_supporter_is_too_short_is_warned_about() -> None:
+def test_a_supporting_robot_holds_until_released_so_no_duration_is_too_short() -> None:
     builder = _pair_cell(soho.InteractionModality.SUPPORTIVE)
     builder.function(
         "f_r", by=("r1",), duration=5, uncertainty=0.5, at="p1", classes=("Stabilize",)
     )
     result = compiler.compile(builder.build(), ["g"], "w")
+    held = result.domain.state_variable("Cobot").value("f-r")
+    assert held.controllability is Controllability.CONTROLLABLE
+    assert held.duration.upper is None  # the executive ends it when the worker is done
+    assert held.duration.lower == 5  # still at least the robot's own least time (5 - 0.5 s)
+    assert result.warnings() == ()
+
+
+def test_a_supporting_worker_whose_longest_hold_is_too_short_is_warned_about() -> None:
+    builder = _pair_cell(soho.InteractionModality.SUPPORTIVE)
+    builder.function("f_h", by=("w",), duration=5, at="p1", classes=("Stabilize",))
+    builder.function("f_r", by=("r1",), duration=60, at="p1")
+    result = compiler.compile(builder.build(), ["g"], "w")
     assert [d.code for d in result.warnings()] == [compiler.DiagnosticCode.SUPPORT_TOO_SHORT]
+    holder = result.domain.state_variable("Worker").value("f-h")
+    assert holder.controllability is Controllability.UNCONTROLLABLE
 
 
 def test_a_two_agent_task_without_a_human_and_a_robot_function_is_an_error() -> None:

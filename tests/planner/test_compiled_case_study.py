@@ -56,6 +56,23 @@ def test_one_and_two_pallet_batches_are_optimal_valid_and_controllable(
         assert valid
 
 
+@pytest.mark.parametrize("worker", WORKERS)
+def test_a_batch_with_a_supported_inspection_is_optimal_and_controllable(
+    cell: compiler.Compiler, worker: str
+) -> None:
+    """The cobot holds the 1122 while the worker inspects it, until released: the plan is
+    controllable whatever the inspection takes (with the cobot's own ±8 % bounds it was not)."""
+    plan, valid = _plan(cell, ["1122", "1121"], worker)
+    assert plan.status is PlanStatus.OPTIMAL, plan.guarantee_reason
+    assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+    assert valid
+    (hold,) = [t for t in plan.timeline("Cobot").tokens if t.value.startswith("stabilize")]
+    (inspect,) = [t for t in plan.timeline("Worker").tokens if t.value.startswith("inspect-")]
+    assert hold.controllability.value == "c" and inspect.controllability.value == "u"
+    assert hold.scheduled_start <= inspect.scheduled_start
+    assert inspect.scheduled_end <= hold.scheduled_end
+
+
 def test_the_expert_gets_more_of_the_shared_work_than_the_novice(cell: compiler.Compiler) -> None:
     novice, _ = _plan(cell, ["1121"], "worker_anna")
     expert, _ = _plan(cell, ["1121"], "worker_carla")

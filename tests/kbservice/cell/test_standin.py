@@ -88,3 +88,53 @@ def test_the_stand_in_reports_path_moving_working_then_success(
     assert recorder.reports[1][1] == (RobotActivity.MOVING, LUS + "position_p2", 1.0)
     assert recorder.reports[2][1] == (RobotActivity.WORKING, LUS + "position_p2", 1.0)
     assert recorder.reports[3][1] is RobotResult.SUCCEEDED
+
+
+def test_an_until_released_task_reports_only_once_released() -> None:
+    robot = StandInRobot(ScaledClock(200.0), seed=1)
+    request = RobotTaskRequest(
+        task_id="v1-t2",
+        token="t2",
+        component="Robot",
+        agent=LUS + "ur10e",
+        value="stabilize-p1-1122-robot",
+        function=None,
+        plan_version=1,
+        requested_s=0.0,
+        expected_s=20.0,
+        bounds_s=(10.0, None),
+        latest_end_s=None,
+        until_released=True,
+    )
+    recorder = Recorder()
+    robot.request(request, recorder)
+    # 10 s of the clock are 50 ms: well past that it still holds
+    assert not recorder.ended.wait(0.3)
+    robot.release("v1-t2")
+    assert recorder.ended.wait(5.0)
+    assert recorder.reports[-1] == ("outcome", RobotResult.SUCCEEDED)
+    robot.release("v1-t2")  # a release of a finished task is ignored
+    assert [kind for kind, _ in recorder.reports].count("outcome") == 1
+
+
+def test_a_release_before_the_hold_is_reached_ends_it_there() -> None:
+    robot = StandInRobot(ScaledClock(200.0), seed=1)
+    request = RobotTaskRequest(
+        task_id="v1-t3",
+        token="t3",
+        component="Robot",
+        agent=LUS + "ur10e",
+        value="stabilize-p1-1122-robot",
+        function=None,
+        plan_version=1,
+        requested_s=0.0,
+        expected_s=20.0,
+        bounds_s=(10.0, None),
+        latest_end_s=None,
+        until_released=True,
+    )
+    recorder = Recorder()
+    robot.request(request, recorder)
+    robot.release("v1-t3")
+    assert recorder.ended.wait(5.0)
+    assert recorder.reports[-1] == ("outcome", RobotResult.SUCCEEDED)

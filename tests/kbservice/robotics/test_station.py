@@ -7,6 +7,7 @@ import os
 import signal
 import threading
 from collections.abc import Iterator
+from dataclasses import replace
 
 import pytest
 
@@ -216,5 +217,33 @@ def test_the_worker_releases_the_piece_the_robot_laid_on_the_rest(catalog: Robot
             "f_unmount_1121_p2_robot",
         )
         assert codes == ["success"] * 4
+    finally:
+        port.close()
+
+
+def test_a_stabilizing_robot_holds_until_released_then_lets_go(catalog: RobotCatalog) -> None:
+    """A supporting robot has no end of its own: it holds while the worker inspects."""
+    clock = SimulatedClock()
+    port = StationRobotPort(catalog, now=clock.now, schedule=clock.call_at)
+    try:
+        port.worker_completed(LUS + "f_place_1122_p0p1_human")
+        recorder = Recorder(clock)
+        request = replace(_request(LUS + "f_stabilize_1122_p1_robot"), until_released=True)
+        port.request(request, recorder)
+        clock.wait(500.0, threading.Event())
+        assert recorder.outcomes == []  # still holding the piece, however long the worker takes
+        holding = recorder.statuses[-1]
+        assert holding[1] is RobotActivity.WORKING and holding[2] == LUS + "position_p1"
+        port.release("t1")
+        clock.wait(1_000.0, threading.Event())
+        ((when, result, code, measured),) = recorder.outcomes
+        assert result is RobotResult.SUCCEEDED, code
+        assert 500.0 < when < 560.0 and measured == pytest.approx(when)
+        # it lets go and retreats after the release, not before
+        assert [t for t, *_ in recorder.statuses if 10.0 < t < 500.0] == []
+        assert [a for t, a, *_ in recorder.statuses if t >= 500.0]
+        port.release("t1")  # a second release of a finished task is ignored
+        clock.wait(2_000.0, threading.Event())
+        assert len(recorder.outcomes) == 1
     finally:
         port.close()

@@ -204,15 +204,21 @@ def supportive(
     hold: tuple[int, int, int] = (10, 11, 12),
     inspect: tuple[int, int, int] = (4, 8, 14),
     prepare: tuple[int, int, int] | None = None,
+    until_released: bool = False,
 ) -> tuple[Domain, Problem]:
     """Return a one-goal cell where the cobot holds a part while the worker inspects it.
 
     Both durations are contingent and the hold must contain the inspection, so no dispatcher
     can guarantee the plan (as in a supportive HRC task whose support is not controllable).
+    With `until_released` the hold is controllable and unbounded above instead (the robot
+    holds until the executive releases it, as the compiler makes a supporting robot's value).
     With `prepare`, the worker first prepares the part (before the inspection), while the
     cobot may already start holding.
     """
     u, pc = Controllability.UNCONTROLLABLE, Controllability.PARTIALLY_CONTROLLABLE
+    held = _task("hold", hold, pc)
+    if until_released:
+        held = Value("hold", Bounds(hold[0], None), Controllability.CONTROLLABLE, nominal=hold[1])
     force = (TokenMarker.FORCE_EXPANSION,)
     svs = (
         StateVariable(
@@ -222,7 +228,7 @@ def supportive(
             WORKER,
             [_task("inspect", inspect, u)] + ([_task("prepare", prepare, u)] if prepare else []),
         ),
-        _agent(COBOT, [_task("hold", hold, pc)]),
+        _agent(COBOT, [held]),
     )
     specs = [
         TokenSpec("h", COBOT, "tasks", "hold", markers=force),

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from planner.domain.model import Domain, Problem
-from planner.domain.plan import Plan, PlanStatus
+from planner.domain.plan import Guarantee, Plan, PlanStatus
 from planner.executive import (
     ExecutionEvent,
     ExecutionLog,
@@ -115,6 +115,10 @@ class Recorder:
             def cancel(self, task_id: str, *, reason: str) -> None:
                 outer.calls.append("robot.cancel")
                 outer.robot.cancel(task_id, reason=reason)
+
+            def release(self, task_id: str) -> None:
+                outer.calls.append("robot.release")
+                outer.robot.release(task_id)
 
             def halt(self) -> None:
                 outer.calls.append("robot.halt")
@@ -437,6 +441,41 @@ def test_a_plan_that_is_not_controllable_runs_as_a_simple_network_and_says_so() 
     assert inspect.time_s <= hold.time_s
 
 
+def test_a_hold_until_released_is_controllable_and_ends_when_the_worker_is_done() -> None:
+    domain, problem = supportive(until_released=True)
+    plan = solver(domain, problem)
+    assert plan.status is PlanStatus.OPTIMAL
+    assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+    # the worker takes 13 s, past the hold's least 10 s: the cobot holds on until she is done
+    shift = run_shift(
+        domain, problem, human=first_request("inspect", HumanResponse(HumanAct.COMPLETE, 13.0))
+    )
+    assert shift.result.completed and not shift.result.replans
+    (hold,) = [e for e in shift.of(TaskDispatched) if e.value == "hold"]
+    assert shift.robot.released == [hold.task_id]  # it had no end of its own
+    assert shift.calls.index("robot.release") > shift.calls.index("robot.request hold")
+    done = {e.value: e for e in shift.of(TaskCompleted)}
+    assert done["hold"].time_s == done["inspect"].time_s  # released the moment she finished
+    assert done["hold"].duration_s >= 13.0
+    result = shift.result
+    assert result.final_problem is not None
+    report = validate_plan(
+        result.final_domain, result.final_problem, result.executed_plan(), observed=True
+    )
+    assert report.valid, report.violations
+
+
+def test_a_quick_inspection_still_leaves_the_hold_its_least_duration() -> None:
+    domain, problem = supportive(until_released=True, hold=(10, 11, 12), inspect=(4, 8, 14))
+    shift = run_shift(
+        domain, problem, human=first_request("inspect", HumanResponse(HumanAct.COMPLETE, 4.0))
+    )
+    assert shift.result.completed and not shift.result.replans
+    done = {e.value: e for e in shift.of(TaskCompleted)}
+    assert done["hold"].duration_s >= 10.0 and done["inspect"].duration_s == 4.0
+    assert done["inspect"].time_s <= done["hold"].time_s
+
+
 def test_an_observation_such_a_plan_cannot_absorb_is_repaired() -> None:
     domain, problem = supportive()
     # the cobot stops holding at 12; the worker, inside the hold by the plan, ends only at 14
@@ -560,6 +599,9 @@ def test_a_stop_from_another_thread_halts_at_once_on_the_wall_clock() -> None:
         def cancel(self, task_id: str, *, reason: str) -> None:
             halted.append("robot.cancel")
 
+        def release(self, task_id: str) -> None:
+            pass
+
         def halt(self) -> None:
             halted.append(f"robot.halt in {threading.current_thread().name}")
 
@@ -610,6 +652,9 @@ def test_a_wall_clock_shift_with_threaded_ports_completes() -> None:
         def cancel(self, task_id: str, *, reason: str) -> None:
             pass
 
+        def release(self, task_id: str) -> None:
+            pass
+
         def halt(self) -> None:
             pass
 
@@ -641,6 +686,9 @@ def test_robot_status_reports_become_events_in_order_with_the_override_clamped()
             ).start()
 
         def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def release(self, task_id: str) -> None:
             pass
 
         def halt(self) -> None:
@@ -695,6 +743,9 @@ def test_a_late_robot_that_keeps_reporting_is_waited_for_a_silent_one_abandoned(
             threading.Timer(total, feedback.outcome, (task.task_id, RobotResult.SUCCEEDED)).start()
 
         def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+        def release(self, task_id: str) -> None:
             pass
 
         def halt(self) -> None:
