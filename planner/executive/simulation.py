@@ -271,9 +271,9 @@ class SimulatedRobot:
             )
         )
         if task.until_released and response.result is RobotResult.SUCCEEDED:
-            # it reaches its hold after its sampled duration (at least its least one) and lets
-            # go when released: the outcome waits for `release`
-            ready = now + max(response.duration_s, task.bounds_s[0])
+            # it is holding by its least duration and lets go when released (the outcome
+            # waits for `release`); its sampled duration does not apply to a hold
+            ready = now + task.bounds_s[0]
             self._holds[task.task_id] = (now, ready, response, feedback)
             return
         calls.append(
