@@ -39,6 +39,11 @@ from planner.solve.search import (
 from planner.solve.structure import read_structure
 from planner.solve.support import find_unsupported
 from planner.solve.temporal_bridge import DYNAMIC_CHECKS
+from planner.solve.tiling import tile
+
+#: Share of the time limit a repeated block of goals may take to be planned alone (the rest goes
+#: to the whole problem's search from the tiled plan; see planner.solve.tiling).
+TILE_SHARE = 0.6
 
 
 @dataclass(frozen=True, slots=True)
@@ -260,6 +265,21 @@ def _solve_once(ctx: _Context, expansion: Expansion, objective: ObjectiveSpec, t
         notes.append("no human/robot risk pairs in the domain annotations: the risk is 0")
     if objective.uses(ObjectiveKind.IDLE_BALANCE) and len(pm.loads) < 2:
         notes.append("fewer than two agent timelines are annotated: the idle balance is 0")
+    tiling = tile(
+        ctx.domain,
+        ctx.problem,
+        expansion,
+        durations=objective.durations,
+        time_limit=TILE_SHARE * ctx.remaining(),
+        options=ctx.options,
+    )
+    if tiling is not None:
+        add_hint(pm, tiling.assignment)
+        notes.append(
+            f"first plan: the block of {tiling.block_goals} goal(s) planned alone (makespan "
+            f"{tiling.block_makespan}), repeated {tiling.copies} times {tiling.shift} apart "
+            f"(makespan {tiling.assignment.makespan - ctx.origin})"
+        )
     results, assignment = _run(ctx, pm, stages)
     metrics = _metrics(results, ctx)
     if assignment is None:

@@ -16,6 +16,7 @@ any two tokens, G(u, w), which may pass through real tokens. Three cases:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from ortools.sat.python import cp_model
@@ -94,19 +95,36 @@ class TimelineModel:
             self._post_no_overlap(others, self._stretch(others))
             return
         stretch = self._stretch(others)
-        self._post_no_overlap(others, stretch, self._offset(firsts, others))
-        for first in firsts:
-            self._post_first(first, others)
         plain: dict[tuple[str, str], bool] = {}
         for u in values:
             for w in values:
                 plain[(u, w)] = self.fill.gaps(u, w).is_interval(
                     stretch, self.span
                 ) and self.fill.gaps(w, u).is_interval(stretch, self.span)
+        # later facts (a replan's executed tasks, another batch's tokens) join the no-overlap
+        # when every gap around them is the plain one: one interval each instead of a pair of
+        # constraints with every other token
+        joined = {
+            m.candidate.index
+            for m in others
+            if m.candidate.kind is TokenKind.FACT
+            and all(plain[(m.candidate.value, w)] for w in values)
+        }
+        self._post_no_overlap(
+            others,
+            stretch,
+            self._offset(firsts, others),
+            facts=[m for m in others if m.candidate.index in joined],
+        )
+        for first in firsts:
+            self._post_first(first, others)
         for i, a in enumerate(others):
             for b in others[i + 1 :]:
-                scheduled = TokenKind.FACT not in (a.candidate.kind, b.candidate.kind)
-                if scheduled and plain[(a.candidate.value, b.candidate.value)]:
+                in_no_overlap = all(
+                    m.candidate.kind is not TokenKind.FACT or m.candidate.index in joined
+                    for m in (a, b)
+                )
+                if in_no_overlap and plain[(a.candidate.value, b.candidate.value)]:
                     continue  # the stretched no-overlap is exact for this pair
                 if a.candidate.excludes(b.candidate):
                     continue
@@ -142,17 +160,26 @@ class TimelineModel:
         ]
         return first.lower + min(legal, default=0)
 
-    def _post_no_overlap(self, others: list[Member], stretch: int, offset: int = 0) -> None:
+    def _post_no_overlap(
+        self,
+        others: list[Member],
+        stretch: int,
+        offset: int = 0,
+        *,
+        facts: Sequence[Member] = (),
+    ) -> None:
         scheduled = [m for m in others if m.candidate.kind is not TokenKind.FACT]
-        if len(scheduled) < 2:
+        if len(scheduled) + len(facts) < 2:
             return
         intervals = [
             self.model.new_optional_interval_var(
                 m.start, m.duration + stretch, m.end + stretch, m.fresh, f"i{m.candidate.index}"
             )
-            for m in scheduled
+            for m in [*scheduled, *facts]
         ]
         self.model.add_no_overlap(intervals)
+        if not scheduled:
+            return
         # redundant load bound: the tokens and their smallest gaps fit between the earliest a
         # first one can start (after the initial fact, after what must precede it) and the
         # least time the last one leaves before the makespan

@@ -73,6 +73,22 @@ def test_a_batch_with_a_supported_inspection_is_optimal_and_controllable(
     assert inspect.scheduled_end <= hold.scheduled_end
 
 
+def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
+    cell: compiler.Compiler,
+) -> None:
+    """Eight pallets, (0218, 1121) four times: the pair is planned alone, its plan repeated."""
+    pair, _ = _plan(cell, ["0218", "1121"], "worker_carla")
+    assert pair.status is PlanStatus.OPTIMAL and pair.metrics.makespan is not None
+    result = cell.compile(["0218", "1121"] * 4, "worker_carla")
+    plan = solve(result.domain, result.problem, options=SolveOptions(time_limit=10))
+    (note,) = [n for n in plan.notes if n.startswith("first plan:")]
+    assert "block of 2 goal(s)" in note and "repeated 4 times" in note
+    assert plan.status.has_plan and plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+    assert validate_plan(result.domain, result.problem, plan).valid
+    # never worse than the pairs one after the other (the search started from at most that)
+    assert plan.metrics.makespan is not None and plan.metrics.makespan <= 4 * pair.metrics.makespan
+
+
 def test_the_expert_gets_more_of_the_shared_work_than_the_novice(cell: compiler.Compiler) -> None:
     novice, _ = _plan(cell, ["1121"], "worker_anna")
     expert, _ = _plan(cell, ["1121"], "worker_carla")

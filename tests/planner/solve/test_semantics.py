@@ -230,3 +230,35 @@ def test_a_required_idle_token_orders_its_timeline_with_a_circuit() -> None:
     assert [t.value for t in plan.timeline("W").tokens] == ["Idle", "a", "Idle", "b"]
     assert plan.metrics.makespan == 1 + 3 + 1 + 4
     assert validate_plan(domain, problem, plan).valid
+
+
+def test_tasks_fit_around_facts_later_on_their_timeline() -> None:
+    """Facts at fixed times mid-timeline (a replan's executed tasks, another batch's tokens)
+    join the timeline's no-overlap: the planned tasks keep clear of them with legal gaps."""
+    from dataclasses import replace as _replace
+
+    from planner.domain.model import ProblemToken, ProblemTokenKind
+    from tests.planner.executive.cells import WORKER, station
+
+    domain, problem = station(2)
+    busy = [
+        ProblemToken(
+            f"busy{i}",
+            ProblemTokenKind.FACT,
+            WORKER,
+            "tasks",
+            "place",
+            start=Bounds(s, s),
+            end=Bounds(s + 10, s + 10),
+            duration=Bounds(10, 10),
+        )
+        for i, s in enumerate((5, 40, 75))
+    ]
+    problem = _replace(problem, tokens=(*problem.facts, *busy, *problem.goals))
+    plan = solve(domain, problem, options=SolveOptions(time_limit=10))
+    assert plan.status.has_plan  # (repaired: fixed facts leave contingent tasks no slack)
+    assert validate_plan(domain, problem, plan).valid
+    worker = [t for t in plan.timeline(WORKER).tokens if t.kind is TokenKind.REQUIRED]
+    for token in worker:
+        for s in (5, 40, 75):
+            assert token.scheduled_end < s or token.scheduled_start > s + 10, (token.id, s)

@@ -1,0 +1,242 @@
+"""A first plan for long repetitive problems: plan one block of goals, repeat it, shifted.
+
+A shift of many pallets is often a batch repeated (0218, 1121, 1122, 1121, 0218, …). The whole
+problem is too large for CP-SAT to find a good plan quickly (a 20-pallet shift: a first plan 45 %
+above the lower bound in 10 s), while one batch is planned well in seconds. When the goals are
+a block repeated, the block is planned on its own, its plan is copied once per repetition, each
+copy shifted by the least offset that keeps every unary timeline's tokens apart with legal gaps,
+and the copies become the hint of the whole problem's search, which goes on from there (and
+reports the whole problem's bound). The hint is only a hint: the search checks it, and a
+better plan replaces it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from planner.domain.model import Domain, Problem, ProblemToken, TimelineRole
+from planner.domain.plan import TokenKind
+from planner.solve.expansion import Expansion, expand
+from planner.solve.gaps import TransitionGaps
+from planner.solve.model import build_model
+from planner.solve.objectives import DurationMode, Objective
+from planner.solve.search import Assignment, SolveOptions, run_stage
+
+#: Below this many candidates the whole problem is searched directly (a 4-pallet batch is ≈ 700).
+MIN_CANDIDATES = 1_000
+
+_Key = tuple[object, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Tiling:
+    """A hint for the whole problem: the block's plan repeated `copies` times, `shift` apart."""
+
+    assignment: Assignment
+    block_goals: int
+    copies: int
+    shift: int
+    block_makespan: int
+
+
+def repeated_block(problem: Problem) -> int | None:
+    """Return the length of the shortest block of goals the problem's goals repeat (at least
+    twice), or None: goals with time windows, relations between problem tokens, or facts after
+    the origin tie the copies to absolute times, so those problems are not tiled."""
+    goals = problem.goals
+    if problem.relations or any(_windowed(g) for g in goals):
+        return None
+    if any(f.start.upper is None or f.start.upper > 0 for f in problem.facts):
+        return None
+    signature = [(g.component, g.timeline, g.value, g.arguments) for g in goals]
+    for size in range(1, len(goals) // 2 + 1):
+        if len(goals) % size == 0 and all(
+            signature[i] == signature[i % size] for i in range(len(goals))
+        ):
+            return size
+    return None
+
+
+def _windowed(goal: ProblemToken) -> bool:
+    return goal.start.upper is not None or goal.end.upper is not None or goal.start.lower > 0
+
+
+def tile(
+    domain: Domain,
+    problem: Problem,
+    expansion: Expansion,
+    *,
+    durations: DurationMode,
+    time_limit: float,
+    options: SolveOptions,
+) -> Tiling | None:
+    """Return the tiled hint for `problem` (see the module docstring), or None when the problem
+    is small, not a repeated block, or the block has no plan within `time_limit`."""
+    if len(expansion.candidates) < MIN_CANDIDATES:
+        return None
+    size = repeated_block(problem)
+    if size is None:
+        return None
+    goals = problem.goals
+    block_problem = replace(problem, tokens=(*problem.facts, *goals[:size]))
+    block_expansion = expand(
+        domain,
+        block_problem,
+        max_recursion=options.max_recursion,
+        max_candidates=options.max_candidates,
+    )
+    block = build_model(
+        domain,
+        block_problem,
+        block_expansion,
+        durations=durations,
+        with_risk=False,
+        with_loads=False,
+    )
+    budget = options.deterministic_limit
+    block_options = replace(
+        options, time_limit=time_limit, deterministic_limit=None if budget is None else budget / 2
+    )
+    result = run_stage(
+        block,
+        block.objective(Objective(durations=durations)),
+        time_limit=time_limit,
+        options=block_options,
+        started=0.0,
+        stage="block",
+        progress=None,
+    )
+    if result.assignment is None:
+        return None
+    solution = result.assignment
+    copies = len(goals) // size
+    shift = _least_shift(block_expansion, solution, block.gaps, copies, block.horizon)
+    ids = [g.id for g in goals]
+    block_keys = _keys(block_expansion, ids)
+    where = {key: i for i, key in enumerate(block_keys)}
+    full_keys = _keys(expansion, ids)
+    full_where = {key: i for i, key in enumerate(full_keys)}
+    values = []
+    for key in full_keys:
+        copy, local = _local(key, size)
+        value = solution.candidates[where[local]]
+        merged = value.merged_into
+        if merged is not None:
+            target = block_keys[merged]
+            merged = full_where[_global(target, copy, size)]
+        offset = copy * shift
+        values.append(
+            replace(value, start=value.start + offset, end=value.end + offset, merged_into=merged)
+        )
+    makespan = solution.makespan + (copies - 1) * shift
+    return Tiling(Assignment(tuple(values), makespan), size, copies, shift, solution.makespan)
+
+
+def _keys(expansion: Expansion, goal_ids: list[str]) -> list[_Key]:
+    """Return each candidate's place in the structure: its root (a fact's id, a goal's position)
+    and the path of (alternative, token variable) below it."""
+    position = {goal_id: i for i, goal_id in enumerate(goal_ids)}
+    keys: list[_Key] = []
+    for c in expansion.candidates:
+        if c.parent is None:
+            token = c.problem_token
+            assert token is not None
+            keys.append(
+                ("goal", position[token.id]) if c.kind is TokenKind.GOAL else ("fact", token.id)
+            )
+            continue
+        parent = expansion.candidates[c.parent]
+        assert c.alternative is not None
+        children = parent.alternatives[c.alternative].children
+        spec = next(name for name, index in children.items() if index == c.index)
+        keys.append((*keys[c.parent], (c.alternative, spec)))
+    return keys
+
+
+def _local(key: _Key, size: int) -> tuple[int, _Key]:
+    if key[0] != "goal":
+        return 0, key
+    copy, goal = divmod(int(key[1]), size)  # type: ignore[call-overload]
+    return copy, ("goal", goal, *key[2:])
+
+
+def _global(key: _Key, copy: int, size: int) -> _Key:
+    if key[0] != "goal":
+        return key
+    return ("goal", int(key[1]) + copy * size, *key[2:])  # type: ignore[call-overload]
+
+
+def _least_shift(
+    expansion: Expansion,
+    solution: Assignment,
+    gaps: dict[str, TransitionGaps],
+    copies: int,
+    horizon: int,
+) -> int:
+    """Return the least offset between copies of the block's plan that keeps every unary
+    timeline's planned tokens (facts aside) apart with legal gaps between them."""
+    tokens: dict[str, list[tuple[int, int, str]]] = {}
+    for c, value in zip(expansion.candidates, solution.candidates, strict=True):
+        planned = value.active and value.fresh and c.kind is not TokenKind.FACT
+        if planned and c.role is TimelineRole.PRIMITIVE:
+            tokens.setdefault(c.component, []).append((value.start, value.end, c.value))
+    longest = solution.makespan + 1
+
+    def legal(component: str, before: str, after: str, gap: int) -> bool:
+        allowed = gaps[component].gaps(before, after)
+        if gap > horizon:  # beyond what the block's sets are clipped to: open-ended or not
+            return bool(allowed.intervals) and allowed.intervals[-1][1] >= horizon
+        return allowed.contains(gap)
+
+    def fits(shift: int) -> bool:
+        for component, own in tokens.items():
+            for copy in range(1, copies):
+                offset = copy * shift
+                for s1, e1, v1 in own:
+                    for t2, u2, v2 in own:
+                        s2, e2 = t2 + offset, u2 + offset
+                        if e1 <= s2:
+                            if not legal(component, v1, v2, s2 - e1):
+                                return False
+                        elif e2 <= s1:
+                            if not legal(component, v2, v1, s1 - e2):
+                                return False
+                        else:
+                            return False
+        return True
+
+    # Shifts that make two tokens overlap (or sit closer than the timeline's least legal gap)
+    # form an interval per pair of tokens: skip them all at once, check the rest exactly.
+    blocked: list[tuple[int, int]] = []
+    for component, own in tokens.items():
+        values = {v for _, _, v in own}
+        least = min(
+            (
+                g.minimum
+                for u in values
+                for w in values
+                if not (g := gaps[component].gaps(u, w)).empty
+            ),
+            default=0,
+        )
+        starts = np.array([t[0] for t in own])
+        ends = np.array([t[1] for t in own])
+        # copy 0's token i, copy 1's token j (shifted by d): apart when j ends before i starts
+        # by `least`, or starts after i ends by `least`
+        lower = (starts[:, None] - ends[None, :] - least + 1).ravel()
+        upper = (ends[:, None] - starts[None, :] + least - 1).ravel()
+        blocked.extend(zip(lower.tolist(), upper.tolist(), strict=True))
+    blocked.sort()
+    shift = 1
+    while shift <= longest:
+        for lo, hi in blocked:
+            if lo <= shift <= hi:
+                shift = hi + 1
+            elif lo > shift:
+                break
+        if fits(shift):
+            return shift
+        shift += 1
+    return longest + 1
