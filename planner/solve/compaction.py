@@ -132,7 +132,7 @@ def find_hulls(
         if c.role is TimelineRole.PRIMITIVE:
             key = (c.component, c.value)
             if key not in growable:
-                growable[key] = _gaps_may_grow(c, by_component[c.component], gaps, free_facts)
+                growable[key] = gaps_may_grow(c, by_component[c.component], gaps, free_facts)
             if not growable[key]:
                 continue
         context = _Pushes()
@@ -158,7 +158,7 @@ def find_hulls(
     return hulls
 
 
-def _gaps_may_grow(
+def gaps_may_grow(
     c: Candidate, others: list[Candidate], gaps: dict[str, TransitionGaps], free: set[int]
 ) -> bool:
     """Return whether gaps next to `c` (or any token of its value) may grow on its timeline.

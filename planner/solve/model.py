@@ -15,11 +15,11 @@ from dataclasses import dataclass, field
 
 from ortools.sat.python import cp_model
 
-from planner.domain.model import AgentKind, Domain, Problem, TimelineRole
+from planner.domain.model import AgentKind, Bounds, Domain, Problem, RelationKind, TimelineRole
 from planner.domain.plan import TokenKind
 from planner.solve.aliases import find_aliases
 from planner.solve.bounds import least_durations, margins
-from planner.solve.compaction import find_hulls
+from planner.solve.compaction import find_hulls, gaps_may_grow
 from planner.solve.expansion import Candidate, Expansion
 from planner.solve.gaps import TransitionGaps, clamp_duration, filler_values
 from planner.solve.objectives import DurationMode, Objective, ObjectiveKind
@@ -155,6 +155,7 @@ def build_model(
     builder.add_candidates()
     builder.add_merges()
     builder.add_relations()
+    builder.add_holds()
     builder.add_problem_relations()
     builder.add_unary_timelines()
     builder.add_compaction()
@@ -424,6 +425,74 @@ class _Builder:
                             d.upper,
                             literal,
                         )
+
+    def add_holds(self) -> None:
+        """Dominance for holds: an agent token with a controllable duration that only CONTAINS
+        one sibling (and lies in its parent) ends when that sibling ends or, if later, at its
+        own least duration; when the sibling's duration is fixed and at least that long, it
+        also starts with it.
+
+        Such a token (a robot holding a piece while the worker inspects it, held until
+        released) may as well end as soon as it can: ending later only keeps its agent busy,
+        and gaps on its timeline may grow. Left free, its duration is one more thing for CP-SAT
+        to search: a compiled 4-pallet batch got 566–583 in 10 s instead of ≈ 505.
+        """
+        agents = {a.component for a in self.domain.annotations.agents}
+        targets = {t for c in self.candidates for t in c.merge_targets}
+        by_component: dict[str, list[Candidate]] = {}
+        for candidate in self.candidates:
+            by_component.setdefault(candidate.component, []).append(candidate)
+        model = self.model
+        for c in self.candidates:
+            if (
+                c.kind is not TokenKind.REQUIRED
+                or c.component not in agents
+                or c.role is not TimelineRole.PRIMITIVE
+                or c.merge_targets
+                or c.index in targets
+                or c.alternatives
+                or c.parent is None
+                or c.component not in self.result.gaps
+            ):
+                continue
+            value = self.domain.state_variable(c.component).value(c.value)
+            if value.controllability.contingent:
+                continue
+            held = self._held(c)
+            if held is None or not gaps_may_grow(
+                c, by_component[c.component], self.result.gaps, self.result.free_facts
+            ):
+                continue
+            me, inner = self.vars[c.index], self.vars[held]
+            lower = self.bounds.least[c.index]
+            if isinstance(inner.duration, int) and inner.duration >= lower:
+                # what it holds lasts at least its own least duration: exactly that token
+                model.add(me.start == inner.start).only_enforce_if(me.fresh)
+                model.add(me.end == inner.end).only_enforce_if(me.fresh)
+                continue
+            # otherwise starting before it may end the hold sooner: only the end is decided
+            latest = model.new_int_var(self.origin, self.horizon + lower, f"hold{c.index}")
+            model.add_max_equality(latest, [inner.end, me.start + lower])
+            model.add(me.end == latest).only_enforce_if(me.fresh)
+
+    def _held(self, c: Candidate) -> int | None:
+        """Return the one sibling `c` CONTAINS if that and its parent's CONTAINS are the only
+        relations on it (all with unbounded distances), else None."""
+        assert c.parent is not None and c.alternative is not None
+        alternative = self.candidates[c.parent].alternatives[c.alternative]
+        name = next(k for k, i in alternative.children.items() if i == c.index)
+        held: list[int] = []
+        unbounded = (Bounds(0, None), Bounds(0, None))
+        for relation in alternative.rule.relations:
+            if name not in (relation.source, relation.target):
+                continue
+            if relation.kind is not RelationKind.CONTAINS or tuple(relation.bounds) != unbounded:
+                return None
+            if relation.source == name:
+                held.append(alternative.children[relation.target])
+            elif relation.source is not None:
+                return None  # contained by a sibling, not by its parent
+        return held[0] if len(held) == 1 else None
 
     def add_problem_relations(self) -> None:
         by_id = {

@@ -44,6 +44,10 @@ from planner.solve.tiling import tile
 #: Share of the time limit a repeated block of goals may take to be planned alone (the rest goes
 #: to the whole problem's search from the tiled plan; see planner.solve.tiling).
 TILE_SHARE = 0.6
+#: Tiling needs time: the block must be planned well and the whole problem's search must still
+#: take the tiled plan and bound it (with a 10 s limit on a loaded machine, a 20-pallet shift
+#: then ended with no plan at all), so shorter limits search the whole problem directly.
+TILE_MIN_SECONDS = 30.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -265,14 +269,16 @@ def _solve_once(ctx: _Context, expansion: Expansion, objective: ObjectiveSpec, t
         notes.append("no human/robot risk pairs in the domain annotations: the risk is 0")
     if objective.uses(ObjectiveKind.IDLE_BALANCE) and len(pm.loads) < 2:
         notes.append("fewer than two agent timelines are annotated: the idle balance is 0")
-    tiling = tile(
-        ctx.domain,
-        ctx.problem,
-        expansion,
-        durations=objective.durations,
-        time_limit=TILE_SHARE * ctx.remaining(),
-        options=ctx.options,
-    )
+    tiling = None
+    if ctx.options.time_limit >= TILE_MIN_SECONDS:
+        tiling = tile(
+            ctx.domain,
+            ctx.problem,
+            expansion,
+            durations=objective.durations,
+            time_limit=TILE_SHARE * ctx.remaining(),
+            options=ctx.options,
+        )
     if tiling is not None:
         add_hint(pm, tiling.assignment)
         notes.append(

@@ -262,3 +262,20 @@ def test_tasks_fit_around_facts_later_on_their_timeline() -> None:
     for token in worker:
         for s in (5, 40, 75):
             assert token.scheduled_end < s or token.scheduled_start > s + 10, (token.id, s)
+
+
+def test_a_hold_until_released_ends_as_soon_as_what_it_holds_allows() -> None:
+    """A controllable hold around one task is planned no longer than needed: as long as the
+    task when that is longer than the hold's least duration, else its least duration."""
+    from tests.planner.executive.cells import COBOT, WORKER, supportive
+
+    for inspect, expected in (((12, 14, 16), 14), ((4, 8, 14), 10)):
+        domain, problem = supportive(until_released=True, hold=(10, 11, 12), inspect=inspect)
+        plan = solve(domain, problem, options=SolveOptions(time_limit=10))
+        assert plan.status is PlanStatus.OPTIMAL
+        assert validate_plan(domain, problem, plan).valid
+        (hold,) = [t for t in plan.timeline(COBOT).tokens if t.value == "hold"]
+        (held,) = [t for t in plan.timeline(WORKER).tokens if t.value == "inspect"]
+        assert hold.scheduled_end - hold.scheduled_start == expected
+        assert hold.scheduled_start <= held.scheduled_start
+        assert held.scheduled_end <= hold.scheduled_end
