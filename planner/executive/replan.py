@@ -268,9 +268,10 @@ class _Builder:
         elapsed = self.origin - start
         overrun = token.id in self.prefix.overrunning
         upper_bound = value.duration.upper
-        if not overrun and (
-            abs(elapsed) < _EPS or (upper_bound is None and not value.controllability.contingent)
-        ):
+        settled = upper_bound is None and not value.controllability.contingent
+        if not overrun and (abs(elapsed) < _EPS or (settled and value.duration.lower == 0)):
+            # nothing to take off: nothing ran yet, or an unbounded controllable value without a
+            # least duration (a hold until released with some left is shortened like any task)
             return token.value
         lower: int
         upper: int | None

@@ -465,6 +465,25 @@ def test_a_hold_until_released_is_controllable_and_ends_when_the_worker_is_done(
     assert report.valid, report.violations
 
 
+def test_a_hold_outlasts_a_repair_of_the_task_it_supports() -> None:
+    domain, problem = supportive(until_released=True)
+    # the inspection overruns its bound of 14: a repair while the cobot holds
+    shift = run_shift(
+        domain, problem, human=first_request("inspect", HumanResponse(HumanAct.COMPLETE, 20.0))
+    )
+    assert shift.result.completed
+    assert [r.failure for r in shift.result.replans] == [FailureKind.OVERRUN]
+    done = {e.value: e for e in shift.of(TaskCompleted)}
+    assert done["hold"].time_s == done["inspect"].time_s  # still released when she finished
+    assert len(shift.robot.released) == 1
+    result = shift.result
+    assert result.final_problem is not None
+    report = validate_plan(
+        result.final_domain, result.final_problem, result.executed_plan(), observed=True
+    )
+    assert report.valid, report.violations
+
+
 def test_a_quick_inspection_still_leaves_the_hold_its_least_duration() -> None:
     domain, problem = supportive(until_released=True, hold=(10, 11, 12), inspect=(4, 8, 14))
     shift = run_shift(
