@@ -90,11 +90,11 @@ def test_the_stand_in_reports_path_moving_working_then_success(
     assert recorder.reports[3][1] is RobotResult.SUCCEEDED
 
 
-def test_an_until_released_task_reports_only_once_released() -> None:
-    robot = StandInRobot(ScaledClock(200.0), seed=1)
-    request = RobotTaskRequest(
-        task_id="v1-t2",
-        token="t2",
+def _hold(task_id: str) -> RobotTaskRequest:
+    """A stabilization held until released (at least 10 s of the clock)."""
+    return RobotTaskRequest(
+        task_id=task_id,
+        token=task_id.rsplit("-", maxsplit=1)[-1],
         component="Robot",
         agent=LUS + "ur10e",
         value="stabilize-p1-1122-robot",
@@ -106,6 +106,11 @@ def test_an_until_released_task_reports_only_once_released() -> None:
         latest_end_s=None,
         until_released=True,
     )
+
+
+def test_an_until_released_task_reports_only_once_released() -> None:
+    robot = StandInRobot(ScaledClock(200.0), seed=1)
+    request = _hold("v1-t2")
     recorder = Recorder()
     robot.request(request, recorder)
     # 10 s of the clock are 50 ms: well past that it still holds
@@ -119,20 +124,7 @@ def test_an_until_released_task_reports_only_once_released() -> None:
 
 def test_a_release_before_the_hold_is_reached_ends_it_there() -> None:
     robot = StandInRobot(ScaledClock(200.0), seed=1)
-    request = RobotTaskRequest(
-        task_id="v1-t3",
-        token="t3",
-        component="Robot",
-        agent=LUS + "ur10e",
-        value="stabilize-p1-1122-robot",
-        function=None,
-        plan_version=1,
-        requested_s=0.0,
-        expected_s=20.0,
-        bounds_s=(10.0, None),
-        latest_end_s=None,
-        until_released=True,
-    )
+    request = _hold("v1-t3")
     recorder = Recorder()
     robot.request(request, recorder)
     robot.release("v1-t3")

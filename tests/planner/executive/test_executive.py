@@ -441,6 +441,15 @@ def test_a_plan_that_is_not_controllable_runs_as_a_simple_network_and_says_so() 
     assert inspect.time_s <= hold.time_s
 
 
+def assert_executed_timeline_valid(result: ExecutionResult) -> None:
+    """The executed timeline (observed times) is one the final domain and problem allow."""
+    assert result.final_problem is not None
+    report = validate_plan(
+        result.final_domain, result.final_problem, result.executed_plan(), observed=True
+    )
+    assert report.valid, report.violations
+
+
 def test_a_hold_until_released_is_controllable_and_ends_when_the_worker_is_done() -> None:
     domain, problem = supportive(until_released=True)
     plan = solver(domain, problem)
@@ -457,12 +466,7 @@ def test_a_hold_until_released_is_controllable_and_ends_when_the_worker_is_done(
     done = {e.value: e for e in shift.of(TaskCompleted)}
     assert done["hold"].time_s == done["inspect"].time_s  # released the moment she finished
     assert done["hold"].duration_s >= 13.0
-    result = shift.result
-    assert result.final_problem is not None
-    report = validate_plan(
-        result.final_domain, result.final_problem, result.executed_plan(), observed=True
-    )
-    assert report.valid, report.violations
+    assert_executed_timeline_valid(shift.result)
 
 
 def test_a_hold_outlasts_a_repair_of_the_task_it_supports() -> None:
@@ -476,12 +480,7 @@ def test_a_hold_outlasts_a_repair_of_the_task_it_supports() -> None:
     done = {e.value: e for e in shift.of(TaskCompleted)}
     assert done["hold"].time_s == done["inspect"].time_s  # still released when she finished
     assert len(shift.robot.released) == 1
-    result = shift.result
-    assert result.final_problem is not None
-    report = validate_plan(
-        result.final_domain, result.final_problem, result.executed_plan(), observed=True
-    )
-    assert report.valid, report.violations
+    assert_executed_timeline_valid(shift.result)
 
 
 def test_a_quick_inspection_still_leaves_the_hold_its_least_duration() -> None:
