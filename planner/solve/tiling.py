@@ -12,6 +12,7 @@ better plan replaces it.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -104,7 +105,7 @@ def tile(
         block.objective(Objective(durations=durations)),
         time_limit=time_limit,
         options=block_options,
-        started=0.0,
+        started=time.perf_counter(),
         stage="block",
         progress=None,
     )
@@ -121,11 +122,12 @@ def tile(
     values = []
     for key in full_keys:
         copy, local = _local(key, size)
+        if local not in where:
+            return None  # the whole expansion differs from the block's (bounded unrolling)
         value = solution.candidates[where[local]]
         merged = value.merged_into
         if merged is not None:
-            target = block_keys[merged]
-            merged = full_where[_global(target, copy, size)]
+            merged = full_where.get(_global(block_keys[merged], copy, size))
         offset = copy * shift
         values.append(
             replace(value, start=value.start + offset, end=value.end + offset, merged_into=merged)
