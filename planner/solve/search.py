@@ -366,6 +366,24 @@ def _merge(best: _Result, new: _Result) -> _Result:
     return outcome, assignment, value, bound
 
 
+def run_subsolver(
+    pm: PlanningModel,
+    objective: ObjectiveExpression,
+    *,
+    subsolver: str,
+    time_limit: float,
+    deterministic_limit: float,
+    options: SolveOptions,
+) -> Assignment | None:
+    """Minimize `objective` with one of CP-SAT's subsolvers alone, from the model's hint; return
+    the best solution found, if any (for refinements such as making a block periodic)."""
+    pm.model.minimize(objective.expr)
+    solver = _solver(options, time_limit, subsolver)
+    solver.parameters.max_deterministic_time = max(deterministic_limit, 0.0)
+    recorder = _Recorder(objective.divisor, time.perf_counter(), subsolver, None)
+    return _solve(pm, solver, recorder)[1]
+
+
 def run_stage(
     pm: PlanningModel,
     objective: ObjectiveExpression,

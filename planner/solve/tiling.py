@@ -21,12 +21,21 @@ from planner.domain.model import Domain, Problem, ProblemToken, TimelineRole
 from planner.domain.plan import TokenKind
 from planner.solve.expansion import Expansion, expand
 from planner.solve.gaps import TransitionGaps
-from planner.solve.model import build_model
+from planner.solve.model import ObjectiveExpression, PlanningModel, build_model
 from planner.solve.objectives import DurationMode, Objective
-from planner.solve.search import Assignment, SolveOptions, run_stage
+from planner.solve.search import (
+    DETERMINISTIC_PER_SECOND,
+    Assignment,
+    SolveOptions,
+    add_hint,
+    run_stage,
+    run_subsolver,
+)
 
 #: Below this many candidates the whole problem is searched directly (a 4-pallet batch is ≈ 700).
 MIN_CANDIDATES = 1_000
+#: Share of the tiling's time for planning the block alone; the rest makes it periodic.
+BLOCK_SHARE = 0.4
 
 _Key = tuple[object, ...]
 
@@ -75,13 +84,19 @@ def tile(
 ) -> Tiling | None:
     """Return the tiled hint for `problem` (see the module docstring), or None when the problem
     is small, not a repeated block, or the block has no plan within `time_limit`."""
+    begun = time.perf_counter()
     if len(expansion.candidates) < MIN_CANDIDATES:
         return None
     size = repeated_block(problem)
     if size is None:
         return None
     goals = problem.goals
-    block_problem = replace(problem, tokens=(*problem.facts, *goals[:size]))
+    # the block's share of the horizon (a compiled horizon is the sum of its goals' serial worst
+    # cases): a horizon fitted to the block keeps its variables' domains, and CP-SAT's search
+    # as good as on the batch planned alone
+    horizon = problem.horizon if problem.horizon is not None else domain.horizon
+    block_horizon = domain.origin + -(-(horizon - domain.origin) * size // len(goals))
+    block_problem = replace(problem, tokens=(*problem.facts, *goals[:size]), horizon=block_horizon)
     block_expansion = expand(
         domain,
         block_problem,
@@ -96,14 +111,17 @@ def tile(
         with_risk=False,
         with_loads=False,
     )
-    budget = options.deterministic_limit
+    # the tiling's share of the solve's deterministic budget, as of its time
+    work = DETERMINISTIC_PER_SECOND * time_limit
+    if options.deterministic_limit is not None:
+        work = options.deterministic_limit * time_limit / max(options.time_limit, 1e-9)
     block_options = replace(
-        options, time_limit=time_limit, deterministic_limit=None if budget is None else budget / 2
+        options, time_limit=BLOCK_SHARE * time_limit, deterministic_limit=BLOCK_SHARE * work
     )
     result = run_stage(
         block,
         block.objective(Objective(durations=durations)),
-        time_limit=time_limit,
+        time_limit=BLOCK_SHARE * time_limit,
         options=block_options,
         started=time.perf_counter(),
         stage="block",
@@ -114,6 +132,21 @@ def tile(
     solution = result.assignment
     copies = len(goals) // size
     shift = _least_shift(block_expansion, solution, block.gaps, copies, block.horizon)
+    remaining = time_limit - (time.perf_counter() - begun)
+    periodic = _periodic(
+        block,
+        solution,
+        shift,
+        copies,
+        time_limit=remaining,
+        options=replace(
+            options, time_limit=remaining, deterministic_limit=(1 - BLOCK_SHARE) * work
+        ),
+    )
+    if periodic is not None:
+        again = _least_shift(block_expansion, periodic, block.gaps, copies, block.horizon)
+        if periodic.makespan + (copies - 1) * again < solution.makespan + (copies - 1) * shift:
+            solution, shift = periodic, again
     ids = [g.id for g in goals]
     block_keys = _keys(block_expansion, ids)
     where = {key: i for i, key in enumerate(block_keys)}
@@ -242,3 +275,72 @@ def _least_shift(
             return shift
         shift += 1
     return longest + 1
+
+
+def _periodic(
+    block: PlanningModel,
+    solution: Assignment,
+    shift: int,
+    copies: int,
+    *,
+    time_limit: float,
+    options: SolveOptions,
+) -> Assignment | None:
+    """Return a block plan whose copies, `period` apart, end the whole problem soonest.
+
+    The block's own best plan packs its agents from its first to its last time unit, so its
+    copies cannot overlap at all; a slightly longer block whose ends interleave with the next
+    copy's start makes the repeated plan shorter (20 pallets: 5 × 502 = 2 510, periodic 2 415).
+    The block's model gets a period variable P and, on every unary timeline, the intervals of a
+    copy shifted by P in the same no-overlap as the block's own; it minimizes
+    (copies − 1)·P + makespan from the plain tiling. Timelines whose legal gaps are not one plain
+    interval (where a no-overlap is not exact) are left to the caller: None.
+    """
+    model = block.model
+    period = model.new_int_var(1, block.horizon, "period")
+    longest = 0
+    timelines: dict[str, list[int]] = {}
+    for c in block.expansion.candidates:
+        if c.role is TimelineRole.PRIMITIVE and c.can_be_fresh and c.kind is not TokenKind.FACT:
+            timelines.setdefault(c.component, []).append(c.index)
+    span = block.horizon - block.origin
+    for component, members in timelines.items():
+        table = block.gaps[component]
+        values = {block.expansion.candidates[i].value for i in members}
+        pairs = [table.gaps(u, w) for u in values for w in values]
+        stretch = min((g.minimum for g in pairs if not g.empty), default=0)
+        if not all(g.is_interval(stretch, span) for g in pairs):
+            return None
+        longest = max(longest, stretch)
+        intervals = []
+        for i in members:
+            v = block.vars[i]
+            intervals.append(
+                model.new_optional_interval_var(
+                    v.start, v.duration + stretch, v.end + stretch, v.fresh, f"p{i}"
+                )
+            )
+            start = model.new_int_var(0, 2 * block.horizon, f"ps{i}")
+            end = model.new_int_var(0, 2 * block.horizon + stretch, f"pe{i}")
+            model.add(start == v.start + period)
+            model.add(end == v.end + period + stretch)
+            intervals.append(
+                model.new_optional_interval_var(start, v.duration + stretch, end, v.fresh, f"q{i}")
+            )
+        model.add_no_overlap(intervals)
+    # copies two apart never meet: a block ends within two periods
+    model.add(block.makespan - block.origin + longest <= 2 * period)
+    total = (copies - 1) * period + block.makespan - block.origin
+    add_hint(block, solution)
+    model.add_hint(period, shift)
+    # CP-SAT's LP-based search finds the interleaving (2 510 → 2 480 in a second) where the
+    # single worker's phases, capped by a small deterministic budget, found none
+    assert options.deterministic_limit is not None
+    return run_subsolver(
+        block,
+        ObjectiveExpression(total, 1),
+        subsolver="default_lp",
+        time_limit=time_limit,
+        deterministic_limit=options.deterministic_limit,
+        options=options,
+    )
