@@ -9,6 +9,7 @@ novice (worker_anna).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -76,7 +77,8 @@ def test_a_batch_with_a_supported_inspection_is_optimal_and_controllable(
 def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
     cell: compiler.Compiler,
 ) -> None:
-    """Eight pallets, (0218, 1121) four times: the pair is planned alone, its plan repeated."""
+    """Eight pallets, (0218, 1121) four times: the pair is planned alone, made periodic, and
+    repeated; the whole search starts from there."""
     pair, _ = _plan(cell, ["0218", "1121"], "worker_carla")
     assert pair.status is PlanStatus.OPTIMAL and pair.metrics.makespan is not None
     result = cell.compile(["0218", "1121"] * 4, "worker_carla")
@@ -84,7 +86,12 @@ def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
     options = SolveOptions(time_limit=30, deterministic_limit=2.0)
     plan = solve(result.domain, result.problem, options=options)
     (note,) = [n for n in plan.notes if n.startswith("first plan:")]
-    assert "block of 2 goal(s)" in note and "repeated 4 times" in note
+    found = re.search(
+        r"block of 2 goal\(s\) .*makespan (\d+)\), repeated 4 times (\d+) apart", note
+    )
+    assert found is not None, note
+    # made periodic: the copies interleave (each starts before the one before it has ended)
+    assert int(found[2]) < int(found[1])
     assert plan.status.has_plan and plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
     assert validate_plan(result.domain, result.problem, plan).valid
     # never worse than the pairs one after the other (the search started from at most that)
