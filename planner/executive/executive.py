@@ -246,9 +246,14 @@ class Executive:
             self._take_snapshot()
             wake = self._next_wake()
             if math.isinf(wake) and not self._tasks:
+                waiting = "; ".join(
+                    f"{point}: {reason}"
+                    for point, reason in self._run.dispatcher.blocked(self._now_u())
+                )
                 self._halt(
                     StopCause.STALLED,
-                    "no time point can be executed and no task is open: the plan cannot go on",
+                    "no time point can be executed and no task is open: the plan cannot go on"
+                    + (f" (waiting: {waiting})" if waiting else ""),
                     "executive",
                 )
                 continue

@@ -106,6 +106,17 @@ class Dispatcher:
         """Return the controllable points that may be executed at time `now`, in network order."""
         return [p for p in self._candidates() if self._blocker(p, now) is None]
 
+    def blocked(self, now: float, limit: int = 5) -> list[tuple[str, str]]:
+        """Return up to `limit` pending controllable points with why each cannot happen at `now`
+        (for a stall's message), and the contingent ends still awaited."""
+        out = [(p, reason) for p in self._candidates() if (reason := self._blocker(p, now))]
+        out += [
+            (p, "a contingent end not observed yet")
+            for i, p in enumerate(self._names)
+            if self._pending[i] and self._contingent[i]
+        ]
+        return out[:limit]
+
     def pending_before(self, point: str) -> set[str]:
         """Return the pending points that must happen no later than `point`."""
         i = self._index[point]
