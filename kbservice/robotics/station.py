@@ -32,12 +32,10 @@ from planner.executive.ports import (
 )
 from robot.scene import layout as rl
 from robot.scene.avatar import AvatarKeyframe, AvatarPath, AvatarPose, avatar_motion_for
+from robot.skills.steps import HOLD_STEP
 
 _LOG = logging.getLogger(__name__)
 
-#: The name of a skill's hold step begins with this (`robot.skills.steps.describe`): an
-#: until-released task is shown holding there until the executive releases it.
-HOLD_STEP = "hold the piece"
 #: How often an unchanged status is reported again (s): the executive then knows a robot held
 #: by the worker's presence is alive (late, not stuck).
 STATUS_HEARTBEAT_S = 5.0

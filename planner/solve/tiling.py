@@ -131,7 +131,7 @@ def tile(
         return None
     solution = result.assignment
     copies = len(goals) // size
-    shift = _least_shift(block_expansion, solution, block.gaps, copies, block.horizon)
+    shift = _least_shift(block_expansion, solution, block.gaps, copies)
     remaining = time_limit - (time.perf_counter() - begun)
     periodic = _periodic(
         block,
@@ -144,7 +144,7 @@ def tile(
         ),
     )
     if periodic is not None:
-        again = _least_shift(block_expansion, periodic, block.gaps, copies, block.horizon)
+        again = _least_shift(block_expansion, periodic, block.gaps, copies)
         if periodic.makespan + (copies - 1) * again < solution.makespan + (copies - 1) * shift:
             solution, shift = periodic, again
     ids = [g.id for g in goals]
@@ -208,7 +208,6 @@ def _least_shift(
     solution: Assignment,
     gaps: dict[str, TransitionGaps],
     copies: int,
-    horizon: int,
 ) -> int:
     """Return the least offset between copies of the block's plan that keeps every unary
     timeline's planned tokens (facts aside) apart with legal gaps between them."""
@@ -220,9 +219,10 @@ def _least_shift(
     longest = solution.makespan + 1
 
     def legal(component: str, before: str, after: str, gap: int) -> bool:
-        allowed = gaps[component].gaps(before, after)
-        if gap > horizon:  # beyond what the block's sets are clipped to: open-ended or not
-            return bool(allowed.intervals) and allowed.intervals[-1][1] >= horizon
+        table = gaps[component]
+        allowed = table.gaps(before, after)
+        if gap > table.span:  # beyond what the block's sets are clipped to: open-ended or not
+            return bool(allowed.intervals) and allowed.intervals[-1][1] >= table.span
         return allowed.contains(gap)
 
     def fits(shift: int) -> bool:
@@ -246,16 +246,7 @@ def _least_shift(
     # form an interval per pair of tokens: skip them all at once, check the rest exactly.
     blocked: list[tuple[int, int]] = []
     for component, own in tokens.items():
-        values = {v for _, _, v in own}
-        least = min(
-            (
-                g.minimum
-                for u in values
-                for w in values
-                if not (g := gaps[component].gaps(u, w)).empty
-            ),
-            default=0,
-        )
+        least = _least_gap(gaps[component], {v for _, _, v in own})
         starts = np.array([t[0] for t in own])
         ends = np.array([t[1] for t in own])
         # copy 0's token i, copy 1's token j (shifted by d): apart when j ends before i starts
@@ -275,6 +266,12 @@ def _least_shift(
             return shift
         shift += 1
     return longest + 1
+
+
+def _least_gap(table: TransitionGaps, values: set[str]) -> int:
+    """Return the smallest legal gap between two tokens of `values` on the timeline."""
+    sets = (table.gaps(u, w) for u in values for w in values)
+    return min((g.minimum for g in sets if not g.empty), default=0)
 
 
 def _periodic(
@@ -307,9 +304,8 @@ def _periodic(
     for component, members in timelines.items():
         table = block.gaps[component]
         values = {block.expansion.candidates[i].value for i in members}
-        pairs = [table.gaps(u, w) for u in values for w in values]
-        stretch = min((g.minimum for g in pairs if not g.empty), default=0)
-        if not all(g.is_interval(stretch, span) for g in pairs):
+        stretch = _least_gap(table, values)
+        if not all(table.gaps(u, w).is_interval(stretch, span) for u in values for w in values):
             return None
         longest = max(longest, stretch)
         intervals = []

@@ -15,6 +15,9 @@ from enum import StrEnum
 from robot.errors import LayoutError
 from robot.scene.layout import ContainerRole, Position, RobotTask, StationLayout, TaskKind
 
+#: How a hold step's description begins (the station shows an until-released task holding there).
+HOLD_STEP = "hold the piece"
+
 
 class Tool(StrEnum):
     """The end effector's auxiliaries."""
@@ -134,7 +137,7 @@ def describe(step: Step) -> str:
         case Release():
             return f"open gripper at {where}"
         case Hold(location=location):
-            return f"hold the piece at {location}"
+            return f"{HOLD_STEP} at {location}"
         case Fasten(location=location, tighten=tighten):
             return f"{'tighten' if tighten else 'loosen'} the nut at {location} (tool on)"
 
