@@ -87,6 +87,11 @@ class SimulatedClock:
         """Run `callback` `delay_s` seconds from now."""
         return self.call_at(self._now + max(0.0, delay_s), callback)
 
+    def advance(self, seconds: float) -> None:
+        """Let `seconds` pass (a computation that takes time, a slow replan say); callbacks now
+        overdue run at the next `wait`."""
+        self._now += max(0.0, seconds)
+
     @property
     def pending(self) -> int:
         """Return the number of callbacks still scheduled."""

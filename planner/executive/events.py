@@ -28,6 +28,7 @@ class FailureKind(StrEnum):
     HUMAN_FAILURE = "human_failure"  # the worker reported a mistake: the task is redone
     CANNOT_DO = "cannot_do"  # the worker cannot do it: someone else must
     UNABSORBED = "unabsorbed"  # ended in time, but at a time the plan's network cannot take
+    MISSED = "missed"  # a point's window passed before the executive could execute it
 
 
 class StopCause(StrEnum):

@@ -246,6 +246,8 @@ class Executive:
             self._take_snapshot()
             wake = self._next_wake()
             if math.isinf(wake) and not self._tasks:
+                if self._missed():
+                    continue
                 waiting = "; ".join(
                     f"{point}: {reason}"
                     for point, reason in self._run.dispatcher.blocked(self._now_u())
@@ -270,10 +272,15 @@ class Executive:
         assert net is not None
         self._run.dispatcher.execute(net.origin, origin_u)
         self._last_u = origin_u
-        self._dispatch(origin_u, tasks=False)
+        # Only what must happen at the origin happens there; the rest waits for the loop, at the
+        # clock's now. A replanned origin is behind the clock by the replan's latency, and a point
+        # executed there would pin what is rigidly tied to it (a task's start that meets a fact's
+        # end) to an instant already gone: the plan could not go on.
+        self._dispatch(origin_u, tasks=False, due_only=True)
 
-    def _dispatch(self, now_u: float, *, tasks: bool = True) -> None:
-        """Execute every enabled point at `now_u`; task starts become port requests."""
+    def _dispatch(self, now_u: float, *, tasks: bool = True, due_only: bool = False) -> None:
+        """Execute every enabled point at `now_u` (with `due_only`, those that cannot be later);
+        task starts become port requests."""
         index, dispatcher = self._run.index, self._run.dispatcher
         refused: set[str] = set()
         progress = True
@@ -287,8 +294,10 @@ class Executive:
                 if t.token in index.tokens
             }
             for point in dispatcher.enabled(now_u):
-                if point in refused or (
-                    point not in awaited and awaited & dispatcher.pending_before(point)
+                if (
+                    point in refused
+                    or (point not in awaited and awaited & dispatcher.pending_before(point))
+                    or (due_only and dispatcher.window(point)[1] > now_u + _EPS)
                 ):
                     continue
                 token_id = index.point_of_token.get(point)
@@ -360,6 +369,21 @@ class Executive:
                 f"{type(error).__name__}: {error}",
                 "executive",
             )
+
+    def _missed(self) -> bool:
+        """Begin a repair if a point's window passed unexecuted (the executive fell behind: a
+        slow replan, a loaded machine); a replan from now is better than a stalled shift."""
+        now_u = self._now_u()
+        missed = self._run.dispatcher.missed(now_u - _EPS)
+        if not missed:
+            return False
+        closed = ", ".join(f"{p} (by {self._run.dispatcher.window(p)[1]:g})" for p in missed[:3])
+        self._repair = PendingRepair(
+            FailureKind.MISSED,
+            "",
+            cause=f"the executive fell behind: {closed} passed unexecuted at {now_u:g}",
+        )
+        return True
 
     # -- timers ---------------------------------------------------------------------------------
 
@@ -678,7 +702,7 @@ class Executive:
                 time_s=self._since_start(self._clock.now()),
                 latency_s=outcome.latency_s,
                 status=plan.status.value if plan is not None else "none",
-                notes=outcome.notes or outcome.failures,
+                notes=(repair.cause,) * bool(repair.cause) + (outcome.notes or outcome.failures),
             )
         )
         if request is None or plan is None:
@@ -735,7 +759,7 @@ class Executive:
             kept_running=tuple(kept),
             reposted=tuple(sorted(request.reposted)),
             reassigned=reassignments(request.retry_of, run.index, new),
-            notes=outcome.notes,
+            notes=(repair.cause,) * bool(repair.cause) + outcome.notes,
             guarantee=new.guarantee,
         )
 

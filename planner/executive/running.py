@@ -50,6 +50,7 @@ class PendingRepair:
     failed: list[FailedTask] = field(default_factory=list)
     overrunning: set[str] = field(default_factory=set)
     ended: dict[str, float] = field(default_factory=dict)  # end points known to have happened
+    cause: str = ""  # what happened, when no task's report says it (a missed window)
 
 
 @dataclass(frozen=True, slots=True)

@@ -110,12 +110,18 @@ class Dispatcher:
         """Return up to `limit` pending controllable points with why each cannot happen at `now`
         (for a stall's message), and the contingent ends still awaited."""
         out = [(p, reason) for p in self._candidates() if (reason := self._blocker(p, now))]
+        # a point's own window is the root of a stall; the points waiting on others follow it
+        out.sort(key=lambda item: item[1].endswith("must happen first"))
         out += [
             (p, "a contingent end not observed yet")
             for i, p in enumerate(self._names)
             if self._pending[i] and self._contingent[i]
         ]
         return out[:limit]
+
+    def missed(self, now: float) -> list[str]:
+        """Return the pending controllable points whose window closed before `now`."""
+        return [p for p in self._candidates() if self.window(p)[1] < now]
 
     def pending_before(self, point: str) -> set[str]:
         """Return the pending points that must happen no later than `point`."""

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from planner.domain.model import Domain, Problem
+from planner.domain.model import Bounds, Domain, Problem, ProblemToken, ProblemTokenKind
 from planner.domain.plan import Guarantee, Plan, PlanStatus
 from planner.executive import (
     ExecutionEvent,
@@ -388,6 +388,75 @@ def test_a_robot_failure_gives_the_work_to_the_worker() -> None:
     assert (moved.component, moved.value) == (WORKER, "work-h")
     worked = [e for e in shift.of(TaskCompleted) if e.value == "work-h"]
     assert len(worked) == 1 and worked[0].plan_version == 2
+
+
+def test_a_repair_behind_the_clock_does_not_pin_the_next_task_to_an_instant_gone() -> None:
+    # The worker's `place` ends just past its bound, the report racing the overrun timer, and the
+    # loop is held up (a loaded machine) before it gets to the report; the replan then takes 3 s.
+    # The new plan is anchored where the repair began, behind the clock: the idle cobot's fact
+    # may end there, but its end meets the cobot's next task, which must not be pinned to that
+    # past instant (the shift used to stall: "t1_.start: its window closed").
+    domain, problem = station(1)
+    plan = solver(domain, problem)
+    clock = SimulatedClock()
+    firsts: list[str] = []
+
+    class HeldUpWorker:
+        def request(self, task: HumanTaskRequest, feedback: HumanFeedback) -> None:
+            feedback.started(task.task_id)
+            late = task.value == "place" and not firsts
+            firsts.append(task.task_id)
+
+            def complete() -> None:
+                feedback.completed(task.task_id)
+                if late:
+                    clock.advance(2.0)
+
+            upper = task.bounds_s[1]
+            assert upper is not None
+            clock.call_later(upper + 1.5e-6 if late else task.expected_s, complete)
+
+        def cancel(self, task_id: str, *, reason: str) -> None:
+            pass
+
+    def slow_planner(d: Domain, p: Problem, *, time_limit: float) -> Plan:
+        replanned = solver(d, p, time_limit=time_limit)
+        clock.advance(3.0)
+        return replanned
+
+    executive = Executive(
+        plan,
+        domain,
+        problem,
+        human=HeldUpWorker(),
+        robot=SimulatedRobot(clock, None, seed=1, override=exact_robot),
+        clock=clock,
+        replanner=slow_planner,
+    )
+    result = executive.run()
+    assert result.completed, result.reason
+    (replan,) = result.replans
+    assert replan.failure is FailureKind.OVERRUN
+    assert_executed_timeline_valid(result)
+
+
+def test_a_window_missed_while_the_executive_was_held_up_is_repaired_not_a_stall() -> None:
+    # `place` must start by 4; the executive is held up from 0.5 to 5.5 (a loaded machine), so
+    # the start's window has passed when it looks again: it replans from now.
+    domain, problem = station(1)
+    facts = tuple(t for t in problem.tokens if t.kind is ProblemTokenKind.FACT)
+    deadline = ProblemToken(
+        "gp", ProblemTokenKind.GOAL, WORKER, "tasks", "place", start=Bounds(0, 4)
+    )
+    problem = replace(problem, tokens=(*facts, deadline))
+    shift = run_shift(
+        domain, problem, at=lambda _, clock: clock.call_at(0.5, lambda: clock.advance(5.0))
+    )
+    assert shift.result.completed, shift.result.reason
+    (replan,) = shift.result.replans
+    assert replan.failure is FailureKind.MISSED and replan.time_s == 5.5
+    assert "gp.start (by 4) passed unexecuted at 5.5" in replan.notes[0]
+    assert [(e.value, e.time_s) for e in shift.of(TaskDispatched)] == [("place", 5.5)]
 
 
 def test_a_robot_that_keeps_failing_with_no_one_to_take_over_ends_the_shift() -> None:
