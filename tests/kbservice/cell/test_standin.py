@@ -10,6 +10,7 @@ from kbservice.cell.clock import ScaledClock
 from kbservice.cell.standin import StandInRobot, stand_in_geometry, tool_path
 from planner.executive import RobotActivity, RobotResult, RobotTaskRequest
 from planner.executive.ports import PlannedTrajectory
+from tests.kbservice.robot_requests import robot_request
 
 LUS = "https://soho-cell.org/ontologies/lus_cell#"
 
@@ -64,15 +65,10 @@ def test_the_stand_in_reports_path_moving_working_then_success(
     function = LUS + "f_unscrew_1121_p2_robot"
     assert function in geometry.waypoints and geometry.places[function] == LUS + "position_p2"
     robot = StandInRobot(ScaledClock(200.0), seed=1, geometry=geometry)
-    request = RobotTaskRequest(
-        task_id="v1-t1",
-        token="t1",
-        component="Robot",
-        agent=LUS + "ur10e",
-        value="unscrew-p2-1121-robot",
+    request = robot_request(
+        "v1-t1",
         function=function,
-        plan_version=1,
-        requested_s=0.0,
+        value="unscrew-p2-1121-robot",
         expected_s=20.0,
         bounds_s=(10.0, 30.0),
         latest_end_s=60.0,
@@ -91,19 +87,12 @@ def test_the_stand_in_reports_path_moving_working_then_success(
 
 
 def _hold(task_id: str) -> RobotTaskRequest:
-    """A stabilization held until released (at least 10 s of the clock)."""
-    return RobotTaskRequest(
-        task_id=task_id,
-        token=task_id.rsplit("-", maxsplit=1)[-1],
-        component="Robot",
-        agent=LUS + "ur10e",
+    """Return a stabilization the robot holds until released (its bounds open-ended)."""
+    return robot_request(
+        task_id,
         value="stabilize-p1-1122-robot",
-        function=None,
-        plan_version=1,
-        requested_s=0.0,
         expected_s=20.0,
         bounds_s=(10.0, None),
-        latest_end_s=None,
         until_released=True,
     )
 

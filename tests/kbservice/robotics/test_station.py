@@ -7,7 +7,6 @@ import os
 import signal
 import threading
 from collections.abc import Iterator
-from dataclasses import replace
 
 import pytest
 
@@ -22,6 +21,7 @@ from planner.executive.ports import (
     RobotTaskRequest,
 )
 from tests.conftest import ONTOLOGIES
+from tests.kbservice.robot_requests import robot_request
 
 pytestmark = [pytest.mark.needs_java, pytest.mark.slow]
 LUS = "https://soho-cell.org/ontologies/lus_cell#"
@@ -74,19 +74,7 @@ class Recorder:
 
 
 def _request(function: str, task_id: str = "t1") -> RobotTaskRequest:
-    return RobotTaskRequest(
-        task_id=task_id,
-        token=task_id,
-        component="Cobot",
-        agent=LUS + "ur10e",
-        value="v",
-        function=function,
-        plan_version=1,
-        requested_s=0.0,
-        expected_s=30.0,
-        bounds_s=(10.0, 60.0),
-        latest_end_s=None,
-    )
+    return robot_request(task_id, function=function)
 
 
 def _run_until_idle(clock: SimulatedClock) -> None:
@@ -228,7 +216,7 @@ def test_a_stabilizing_robot_holds_until_released_then_lets_go(catalog: RobotCat
     try:
         port.worker_completed(LUS + "f_place_1122_p0p1_human")
         recorder = Recorder(clock)
-        request = replace(_request(LUS + "f_stabilize_1122_p1_robot"), until_released=True)
+        request = robot_request(function=LUS + "f_stabilize_1122_p1_robot", until_released=True)
         port.request(request, recorder)
         clock.wait(500.0, threading.Event())
         assert recorder.outcomes == []  # still holding the piece, however long the worker takes
