@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -95,6 +96,16 @@ class Assignment:
     makespan: int
 
 
+@dataclass(frozen=True, slots=True)
+class Start:
+    """A complete plan the search starts from: its objective value (in the objective's integer
+    units) and a lower bound on that objective if one is known (-inf otherwise)."""
+
+    assignment: Assignment
+    value: int
+    bound: float = -math.inf
+
+
 @dataclass(slots=True)
 class StageResult:
     """The result of one solver run."""
@@ -120,17 +131,27 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
         self.progress = progress
         self.incumbents: list[Incumbent] = []
         self.last_objective: float | None = None
+        self.last_bound = 0.0  # nothing better known yet (objectives are not negative)
 
     def on_solution_callback(self) -> None:
         seconds = time.perf_counter() - self.started
         objective = self.objective_value / self.divisor
         bound = self.best_objective_bound / self.divisor
-        self.last_objective = objective
+        self.last_objective, self.last_bound = objective, bound
         self.incumbents.append(Incumbent(seconds, objective, bound))
         if self.progress is not None:
             self.progress(Progress(seconds, objective, bound, self.stage))
 
+    def given(self, value: int) -> None:
+        """Record a plan the search was given (a start), as found now."""
+        seconds = time.perf_counter() - self.started
+        self.last_objective = value / self.divisor
+        self.incumbents.append(Incumbent(seconds, self.last_objective, self.last_bound))
+        if self.progress is not None:
+            self.progress(Progress(seconds, self.last_objective, self.last_bound, self.stage))
+
     def on_bound(self, bound: float) -> None:
+        self.last_bound = bound / self.divisor
         if self.progress is not None:
             seconds = time.perf_counter() - self.started
             self.progress(Progress(seconds, self.last_objective, bound / self.divisor, self.stage))
@@ -157,8 +178,13 @@ def read_assignment(solver: cp_model.CpSolver, pm: PlanningModel) -> Assignment:
     return Assignment(tuple(values), solver.value(pm.makespan))
 
 
-def add_hint(pm: PlanningModel, assignment: Assignment) -> None:
-    """Hint the solver with a previous solution (it speeds up the next lexicographic stage)."""
+def add_hint(pm: PlanningModel, assignment: Assignment, *, inactive: bool = True) -> None:
+    """Hint the solver with a previous solution (it speeds up the next lexicographic stage).
+
+    With `inactive` false the times of tokens outside the plan are left to the solver: an
+    assignment built outside this model (a tiling) gives them values its constraints need not
+    accept, and one wrong hinted value makes CP-SAT repair the whole hint.
+    """
     model = pm.model
     model.clear_hints()  # type: ignore[no-untyped-call]
     hints: dict[int, tuple[cp_model.IntVar, int]] = {}  # shared variables are hinted once
@@ -167,8 +193,9 @@ def add_hint(pm: PlanningModel, assignment: Assignment) -> None:
         hints.setdefault(variable.index, (variable, value))
 
     for entry, value in zip(pm.vars, assignment.candidates, strict=True):
-        hint(entry.start, value.start)
-        hint(entry.end, value.end)
+        if inactive or value.active:
+            hint(entry.start, value.start)
+            hint(entry.end, value.end)
     for entry, value in zip(pm.vars, assignment.candidates, strict=True):
         for k, literal in enumerate(entry.rules):
             model.add_hint(literal, value.rule == k)
@@ -229,6 +256,8 @@ def _sequential(
     options: SolveOptions,
     time_limit: float,
     recorder: _Recorder,
+    *,
+    start: Start | None = None,
 ) -> _Result:
     """Run the single-worker phases (see `run_stage`); return the best result."""
     begun = time.perf_counter()
@@ -249,6 +278,16 @@ def _sequential(
         spent += solver.response_proto.deterministic_time
         return max(budget - spent, 0.0)
 
+    if start is not None:
+        return _from_start(
+            pm,
+            objective,
+            options=options,
+            start=start,
+            remaining=remaining,
+            budget=budget,
+            recorder=recorder,
+        )
     warmup = _solver(options, time_limit, "no_lp")
     warmup.parameters.max_deterministic_time = min(options.warmup, budget)
     best = _solve(pm, warmup, recorder)
@@ -293,6 +332,54 @@ def _sequential(
         if result[0] is Outcome.INFEASIBLE and best[1] is not None:
             result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
         best = _merge(best, result)
+    return best
+
+
+#: CP-SAT deterministic time for the LP bound computed beside the search from a complete plan
+#: (a 20-pallet shift: its root LP, bound 2 342, in ~0.5 units, ~2 s here).
+START_BOUND_WORK = 1.0
+
+
+def _from_start(
+    pm: PlanningModel,
+    objective: ObjectiveExpression,
+    *,
+    options: SolveOptions,
+    start: Start,
+    remaining: Callable[[], float],
+    budget: float,
+    recorder: _Recorder,
+) -> _Result:
+    """Improve and bound a complete plan (a large model's tiled plan): the warm-up and the
+    constructive search would spend the time rebuilding what is given. CP-SAT's portfolio
+    (neighbourhood search) improves it while its LP-heavy search bounds it on the other core."""
+    recorder.given(start.value)
+    best: _Result = (Outcome.FEASIBLE, start.assignment, start.value, start.bound)
+    bounding = None
+    if start.bound == -math.inf:
+        bounding = BackgroundBound(
+            pm,
+            objective,
+            time_limit=remaining(),
+            deterministic_limit=min(START_BOUND_WORK, budget),
+            options=options,
+        )
+    add_hint(pm, start.assignment)
+    cap = pm.model.add(objective.expr <= start.value)
+    solver = _solver(options, remaining(), None)
+    solver.parameters.max_deterministic_time = budget
+    solver.parameters.symmetry_level = 2
+    solver.parameters.interleave_search = True
+    result = _solve(pm, solver, recorder)
+    cap.proto.linear.domain[-1] = 2**62
+    if result[0] is Outcome.INFEASIBLE:  # nothing better than the start exists
+        result = (Outcome.OPTIMAL, None, None, float(start.value))
+    best = _merge(best, result)
+    if bounding is not None:
+        bound = bounding.result()
+        best = (best[0], best[1], best[2], max(best[3], bound))
+        if best[2] is not None and bound >= best[2]:
+            best = (Outcome.OPTIMAL, *best[1:])
     return best
 
 
@@ -366,6 +453,63 @@ def _merge(best: _Result, new: _Result) -> _Result:
     return outcome, assignment, value, bound
 
 
+def complete(
+    pm: PlanningModel, assignment: Assignment, *, time_limit: float, options: SolveOptions
+) -> Assignment | None:
+    """Return the solution of `pm` that keeps the plan of `assignment` (its choices and the
+    times of its tokens), the rest filled in by the solver, or None if `pm` does not accept it.
+
+    A plan built outside the model (a tiling) is checked this way by the model itself, and
+    comes back complete and consistent, a solution the search can start from.
+    """
+    add_hint(pm, assignment, inactive=False)
+    solver = _solver(options, time_limit, "fixed")
+    solver.parameters.fix_variables_to_their_hinted_value = True
+    solver.parameters.stop_after_first_solution = True
+    recorder = _Recorder(1, time.perf_counter(), "check", None)
+    try:
+        return _solve(pm, solver, recorder)[1]
+    finally:
+        pm.model.clear_hints()  # type: ignore[no-untyped-call]
+
+
+class BackgroundBound:
+    """CP-SAT's LP-based search for a lower bound of an objective, on a copy of a model, in a
+    thread: on a second core it bounds a large problem while the caller builds its plan (CP-SAT
+    releases the interpreter while it solves)."""
+
+    def __init__(
+        self,
+        pm: PlanningModel,
+        objective: ObjectiveExpression,
+        *,
+        time_limit: float,
+        deterministic_limit: float,
+        options: SolveOptions,
+    ) -> None:
+        model = cp_model.CpModel()
+        model.proto.copy_from(pm.model.proto)
+        model.clear_hints()  # type: ignore[no-untyped-call]
+        model.proto.clear_objective()
+        model.minimize(objective.expr)  # the copy keeps the variables' indices
+        self._model = model
+        self._solver = _solver(options, time_limit, "max_lp")
+        self._solver.parameters.max_deterministic_time = max(deterministic_limit, 0.0)
+        self._bound = -math.inf
+        self._thread = threading.Thread(target=self._run, name="lp-bound", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        self._solver.solve(self._model)
+        self._bound = self._solver.best_objective_bound
+
+    def result(self) -> float:
+        """Wait for the search to end (its limits) and return its bound, in the objective's
+        integer units (-inf if none)."""
+        self._thread.join()
+        return self._bound
+
+
 def run_subsolver(
     pm: PlanningModel,
     objective: ObjectiveExpression,
@@ -393,6 +537,7 @@ def run_stage(
     started: float,
     stage: str,
     progress: ProgressCallback | None,
+    start: Start | None = None,
 ) -> StageResult:
     """Minimize `objective` on `pm` within `time_limit` seconds.
 
@@ -405,15 +550,22 @@ def run_stage(
     need; half of what is left) and CP-SAT's portfolio interleaved in the one thread (the
     rest). Each phase's share is taken both of the wall-clock time and of the deterministic
     budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
-    parallel.
+    parallel. A `start` (a complete plan built outside the search, a tiling say, with its
+    objective value in the objective's integer units) replaces the warm-up and the first plan:
+    LP-based search bounds it, the portfolio improves it (`_from_start`).
     """
     pm.model.minimize(objective.expr)
     recorder = _Recorder(objective.divisor, started, stage, progress)
     begun = time.perf_counter()
     if options.workers > 1:
+        if start is not None:
+            add_hint(pm, start.assignment)
+            recorder.given(start.value)
         best = _solve(pm, _solver(options, time_limit, None), recorder)
+        if start is not None:
+            best = _merge((Outcome.FEASIBLE, start.assignment, start.value, start.bound), best)
     else:
-        best = _sequential(pm, objective, options, time_limit, recorder)
+        best = _sequential(pm, objective, options, time_limit, recorder, start=start)
     outcome, assignment, value, bound = best
     if outcome is Outcome.OPTIMAL and value is not None:
         bound = value

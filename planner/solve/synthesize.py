@@ -33,7 +33,9 @@ from planner.solve.search import (
     ProgressCallback,
     SolveOptions,
     StageResult,
+    Start,
     add_hint,
+    complete,
     run_stage,
 )
 from planner.solve.structure import read_structure
@@ -43,11 +45,13 @@ from planner.solve.tiling import tile
 
 #: Share of the time limit a repeated block of goals may take to be planned alone (the rest goes
 #: to the whole problem's search from the tiled plan; see planner.solve.tiling).
-TILE_SHARE = 0.6
-#: Tiling needs time: the block must be planned well and the whole problem's search must still
-#: take the tiled plan and bound it (with a 10 s limit on a loaded machine, a 20-pallet shift
-#: then ended with no plan at all), so shorter limits search the whole problem directly.
-TILE_MIN_SECONDS = 30.0
+TILE_SHARE = 0.8
+#: Tiling needs time: at 10 s the block's plan is a coin flip (a 4-pallet batch in ~2 s: 576
+#: or 788 against its optimum 502), and a poor one tiled is worse than the whole problem searched
+#: directly (20 pallets: 3 860 against 3 327); from 20 s it wins on every shift measured (8-20
+#: pallets: 4-11 % above the bound against 27-43 %). The tiled plan, checked and completed by the
+#: whole model, is then the search's start, returned if nothing better is found in time.
+TILE_MIN_SECONDS = 20.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -129,9 +133,14 @@ def _gap(objective: float | None, bound: float) -> float | None:
 
 
 def _run(
-    ctx: _Context, pm: PlanningModel, stages: tuple[Objective, ...]
+    ctx: _Context,
+    pm: PlanningModel,
+    stages: tuple[Objective, ...],
+    *,
+    start: Start | None = None,
 ) -> tuple[list[StageResult], Assignment | None]:
-    """Run lexicographic stages; return their results and the final solution."""
+    """Run lexicographic stages (the first from `start`, if given); return their results and
+    the final solution."""
     results: list[StageResult] = []
     assignment: Assignment | None = None
     for i, stage in enumerate(stages):
@@ -147,6 +156,7 @@ def _run(
             started=ctx.started,
             stage=stage.describe(),
             progress=ctx.progress,
+            start=start if i == 0 else None,
         )
         results.append(result)
         if result.assignment is None:
@@ -279,14 +289,26 @@ def _solve_once(ctx: _Context, expansion: Expansion, objective: ObjectiveSpec, t
             time_limit=TILE_SHARE * ctx.remaining(),
             options=ctx.options,
         )
+    tiled = None
     if tiling is not None:
-        add_hint(pm, tiling.assignment)
-        notes.append(
-            f"first plan: the block of {tiling.block_goals} goal(s) planned alone (makespan "
-            f"{tiling.block_makespan}), repeated {tiling.copies} times {tiling.shift} apart "
-            f"(makespan {tiling.assignment.makespan - ctx.origin})"
+        # the whole model checks the tiled plan and completes it (a fraction of a second where
+        # the search, on a large model, may need seconds to rebuild it from a hint)
+        tiled = complete(
+            pm, tiling.assignment, time_limit=0.25 * ctx.remaining(), options=ctx.options
         )
-    results, assignment = _run(ctx, pm, stages)
+        if tiled is None:
+            notes.append("the tiled first plan was not a plan of the whole problem: not used")
+        else:
+            add_hint(pm, tiled)
+            notes.append(
+                f"first plan: the block of {tiling.block_goals} goal(s) planned alone (makespan "
+                f"{tiling.block_makespan}), repeated {tiling.copies} times {tiling.shift} apart "
+                f"(makespan {tiled.makespan - ctx.origin})"
+            )
+    start = None
+    if tiled is not None and stages == (Objective(durations=objective.durations),):
+        start = Start(tiled, tiled.makespan - ctx.origin)  # the makespan's integer value
+    results, assignment = _run(ctx, pm, stages, start=start)
     metrics = _metrics(results, ctx)
     if assignment is None:
         outcome = results[-1].outcome

@@ -35,7 +35,7 @@ from planner.solve.search import (
 #: Below this many candidates the whole problem is searched directly (a 4-pallet batch is ≈ 700).
 MIN_CANDIDATES = 1_000
 #: Share of the tiling's time for planning the block alone; the rest makes it periodic.
-BLOCK_SHARE = 0.4
+BLOCK_SHARE = 0.3
 
 _Key = tuple[object, ...]
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 from planner.domain.plan import PlanStatus
 from planner.examples import assignment_family, lus_domain
@@ -10,8 +11,16 @@ from planner.solve import solve
 from planner.solve.balance import balanced_choices
 from planner.solve.expansion import expand
 from planner.solve.model import build_model
-from planner.solve.objectives import DurationMode
-from planner.solve.search import Outcome, SolveOptions, _first_plan, _Recorder
+from planner.solve.objectives import DurationMode, Objective
+from planner.solve.search import (
+    Outcome,
+    SolveOptions,
+    Start,
+    _first_plan,
+    _Recorder,
+    complete,
+    run_stage,
+)
 from planner.validate import validate_plan
 
 
@@ -69,3 +78,57 @@ def test_a_search_stopped_by_its_deterministic_limit_is_reproducible() -> None:
     assert first.status is PlanStatus.FEASIBLE
     assert first.to_json(timings=False) == second.to_json(timings=False)
     assert validate_plan(domain, problem, first).valid
+
+
+def _solved(pallets: int):  # type: ignore[no-untyped-def]
+    pm = _model(pallets)
+    recorder = _Recorder(1, time.perf_counter(), "first", None)
+    _, (_, assignment, _, _) = _first_plan(pm, SolveOptions(), 5.0, recorder)
+    assert assignment is not None
+    return pm, assignment
+
+
+def test_a_plan_built_outside_the_model_is_checked_and_completed_by_it() -> None:
+    pm, assignment = _solved(2)
+    # what a tiling gives the tokens outside the plan is arbitrary: it must not matter
+    scrambled = replace(
+        assignment,
+        candidates=tuple(
+            v if v.active else replace(v, start=v.start + 7, end=v.end + 3)
+            for v in assignment.candidates
+        ),
+    )
+    completed = complete(pm, scrambled, time_limit=5.0, options=SolveOptions())
+    assert completed is not None and completed.makespan == assignment.makespan
+    kept = [(v.start, v.end) for v in completed.candidates if v.active]
+    assert kept == [(v.start, v.end) for v in assignment.candidates if v.active]
+
+
+def test_a_plan_the_model_does_not_accept_is_refused() -> None:
+    pm, assignment = _solved(2)
+    active = [i for i, v in enumerate(assignment.candidates) if v.active and v.end > v.start]
+    values = list(assignment.candidates)
+    squeezed = values[active[-1]]
+    values[active[-1]] = replace(squeezed, end=squeezed.start)  # a task of no duration
+    broken = replace(assignment, candidates=tuple(values))
+    assert complete(pm, broken, time_limit=5.0, options=SolveOptions()) is None
+
+
+def test_a_search_from_a_complete_plan_bounds_it_and_never_returns_worse() -> None:
+    pm, assignment = _solved(4)
+    value = assignment.makespan - pm.origin
+    result = run_stage(
+        pm,
+        pm.objective(Objective.makespan()),
+        time_limit=5.0,
+        options=SolveOptions(time_limit=5.0),
+        started=time.perf_counter(),
+        stage="makespan",
+        progress=None,
+        start=Start(assignment, value),
+    )
+    assert result.assignment is not None and result.objective is not None
+    assert result.objective <= value
+    assert 0 < result.bound <= result.objective
+    # the start counts as the first plan, found when the search began
+    assert result.incumbents[0].objective == value and result.first_solution_seconds is not None
