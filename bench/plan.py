@@ -154,6 +154,11 @@ def main() -> int:
         default=["assignment", "shift", "lus"],
         choices=["assignment", "shift", "lus", "compiled"],
     )
+    parser.add_argument(
+        "--cases",
+        default="",
+        help="compiled family: only the cases whose name contains this (e.g. 'shift')",
+    )
     parser.add_argument("--quick", action="store_true", help="sizes 4 10 25, one seed")
     parser.add_argument("--json", type=Path, help="also write the rows as JSON")
     args = parser.parse_args()
@@ -174,6 +179,8 @@ def main() -> int:
     for family in args.families:
         if family == "compiled":
             for name, domain, problem in compiled_cases():
+                if args.cases not in name:
+                    continue
                 rows.append(
                     run_case(
                         name,
