@@ -4,10 +4,10 @@ A shift of many pallets is often a batch repeated (0218, 1121, 1122, 1121, 0218,
 problem is too large for CP-SAT to find a good plan quickly (a 20-pallet shift: a first plan 45 %
 above the lower bound in 10 s), while one batch is planned well in seconds. When the goals are
 a block repeated, the block is planned on its own, its plan is copied once per repetition, each
-copy shifted by the least offset that keeps every unary timeline's tokens apart with legal gaps,
-and the copies become the hint of the whole problem's search, which goes on from there (and
-reports the whole problem's bound). The hint is only a hint: the search checks it, and a
-better plan replaces it.
+copy shifted by the least offset that keeps every unary timeline's tokens apart with legal gaps.
+The caller has the whole problem's model check and complete the copies (`search.complete`) and
+starts its search from them (`run_stage(start=…)`), which improves the plan and reports the
+whole problem's bound; a plan the model refuses is not used.
 """
 
 from __future__ import annotations
