@@ -376,6 +376,8 @@ def _from_start(
         result = (Outcome.OPTIMAL, None, None, float(start.value))
     best = _merge(best, result)
     if bounding is not None:
+        if best[0] is Outcome.OPTIMAL:
+            bounding.stop()
         bound = bounding.result()
         best = (best[0], best[1], best[2], max(best[3], bound))
         if best[2] is not None and bound >= best[2]:
@@ -500,8 +502,16 @@ class BackgroundBound:
         self._thread.start()
 
     def _run(self) -> None:
-        self._solver.solve(self._model)
-        self._bound = self._solver.best_objective_bound
+        try:
+            status = self._solver.solve(self._model)
+        except Exception:  # a bound is optional: the plan stands without one
+            return
+        if status != cp_model.MODEL_INVALID:
+            self._bound = self._solver.best_objective_bound
+
+    def stop(self) -> None:
+        """End the search now (the plan was proven optimal otherwise)."""
+        self._solver.stop_search()
 
     def result(self) -> float:
         """Wait for the search to end (its limits) and return its bound, in the objective's
