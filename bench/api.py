@@ -237,6 +237,29 @@ def login(url: str, username: str, password: str) -> str:
     return str(response.json()["token"])
 
 
+def own_password(url: str, username: str, password: str) -> str:
+    """Return the password to use for `username`: a one-time one is replaced first (a cell
+    opens nothing else until then)."""
+    import httpx
+
+    response = httpx.post(
+        f"{url}/api/auth/login", json={"username": username, "password": password}, timeout=30
+    )
+    response.raise_for_status()
+    body = response.json()
+    if not body["user"]["password_change_required"]:
+        return password
+    own = f"{password}-own"
+    changed = httpx.post(
+        f"{url}/api/auth/password",
+        headers={"Authorization": f"Bearer {body['token']}"},
+        json={"current_password": password, "new_password": own},
+        timeout=30,
+    )
+    changed.raise_for_status()
+    return own
+
+
 def machine() -> str:
     """Return a one-line description of the machine."""
     model = "unknown CPU"
@@ -282,6 +305,8 @@ def run(
     host_port = url.removeprefix("http://")
     host, port = host_port.rsplit(":", 1)
     wait_ready(url)
+    for name in ("anna", "supervisor"):
+        passwords[name] = own_password(url, name, passwords[name])
     anna = login(url, "anna", passwords["anna"])
     supervisor = login(url, "supervisor", passwords["supervisor"])
     scenarios: list[tuple[str, Callable[[int], Request]]] = [

@@ -58,11 +58,32 @@ def authenticate(service: CellService, token: str | None) -> User:
     return service.tokens.authenticate(token)
 
 
-async def current_user(service: ServiceDep, token: TokenDep) -> User:
-    """Return the authenticated user (a SQLite read of a few µs: no thread hop needed)."""
+def authorize(service: CellService, token: str | None) -> User:
+    """Return the user of `token` if they may use the cell: authenticated, and their one-time
+    password (a demo user's, or one an administrator set) replaced by their own."""
+    user = authenticate(service, token)
+    if user.must_change_password:
+        raise ForbiddenError(
+            f"user {user.username!r} still has a one-time password: choose your own first",
+            code="password-change-required",
+            hint="POST /api/auth/password with the one-time password as current_password and "
+            "a new password, then log in again (the web interface asks for it at login)",
+        )
+    return user
+
+
+async def signed_in_user(service: ServiceDep, token: TokenDep) -> User:
+    """Return the authenticated user, one-time password or not (to change it, log out, me)."""
     return authenticate(service, token)
 
 
+async def current_user(service: ServiceDep, token: TokenDep) -> User:
+    """Return the authenticated user with a password of their own (a SQLite read of a few µs:
+    no thread hop needed)."""
+    return authorize(service, token)
+
+
+SignedInUser = Annotated[User, Depends(signed_in_user)]
 CurrentUser = Annotated[User, Depends(current_user)]
 
 

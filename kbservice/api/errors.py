@@ -28,7 +28,8 @@ _LOG = logging.getLogger("kbservice.api")
 _DESCRIPTIONS = {
     400: "the request cannot be carried out as asked",
     401: "no valid session token",
-    403: "the user's role does not allow this",
+    403: "the user's role does not allow this, or their one-time password must be replaced "
+    "first (`password-change-required`)",
     404: "no such entity",
     409: "conflicts with the current state",
     422: "invalid input",
@@ -37,11 +38,13 @@ _DESCRIPTIONS = {
 }
 
 
-def errors(*statuses: int) -> dict[int | str, dict[str, Any]]:
-    """Return OpenAPI `responses` for these error statuses (422 and 503 always included)."""
+def errors(*statuses: int, own_password: bool = True) -> dict[int | str, dict[str, Any]]:
+    """Return OpenAPI `responses` for these error statuses (422 and 503 always included; 403
+    too on an authenticated route that needs the user's own password, `own_password`)."""
+    extra = {403} if own_password and 401 in statuses else set()
     return {
         status: {"model": ErrorBody, "description": _DESCRIPTIONS[status]}
-        for status in sorted({*statuses, 422, 503})
+        for status in sorted({*statuses, *extra, 422, 503})
     }
 
 

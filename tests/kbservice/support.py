@@ -27,12 +27,14 @@ def free_port() -> int:
 
 @dataclass
 class Cell:
-    """A running cell: its URL, service, the demo users' one-time passwords, a client."""
+    """A running cell: its URL, service, the demo users' passwords (their one-time passwords
+    replaced, as a cell demands before anything else), a client."""
 
     url: str
     service: CellService
     passwords: dict[str, str]
     client: httpx.Client = field(repr=False)
+    one_time: dict[str, str] = field(default_factory=dict)
 
     def login(self, username: str, password: str | None = None) -> dict[str, str]:
         """Log in and return the Authorization header."""
@@ -51,6 +53,20 @@ def parse_banner(text: str) -> dict[str, str]:
         if "password: " in line:
             passwords[line.split()[0]] = line.split("password: ")[1].split()[0]
     return passwords
+
+
+def choose_own_password(client: httpx.Client, username: str, one_time: str) -> str:
+    """Replace a one-time password over HTTP, as its user must first; return the new one."""
+    login = client.post("/api/auth/login", json={"username": username, "password": one_time})
+    assert login.status_code == 200, login.text
+    own = f"{one_time}-own"
+    changed = client.post(
+        "/api/auth/password",
+        headers={"Authorization": f"Bearer {login.json()['token']}"},
+        json={"current_password": one_time, "new_password": own},
+    )
+    assert changed.status_code == 200, changed.text
+    return own
 
 
 def api_client(url: str) -> httpx.Client:
@@ -85,7 +101,11 @@ def start_cell(settings: Settings, *, ready_timeout_s: float = 120) -> Iterator[
             if time.monotonic() > deadline or not thread.is_alive():
                 raise RuntimeError(f"the cell did not become ready: {service.knowledge.failure}")
             time.sleep(0.05)
-        yield Cell(url, service, parse_banner("\n".join(announced)), client)
+        one_time = parse_banner("\n".join(announced))
+        passwords = {name: f"{password}-own" for name, password in one_time.items()}
+        for name, password in passwords.items():  # in the store: the login throttle stays free
+            service.users.set_password(name, password)
+        yield Cell(url, service, passwords, client, one_time)
     finally:
         client.close()
         server.should_exit = True

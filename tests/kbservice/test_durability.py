@@ -15,7 +15,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from tests.kbservice.support import api_client, free_port
+from tests.kbservice.support import api_client, choose_own_password, free_port
 from tests.support_cli import REPO
 
 pytestmark = [pytest.mark.slow, pytest.mark.needs_java]
@@ -85,6 +85,7 @@ def test_every_acknowledged_completion_survives_kill_9(tmp_path: Path, service_c
         passwords = _passwords(first)
         _wait_ready(url, first)
         client = api_client(url)
+        passwords["anna"] = choose_own_password(client, "anna", passwords["anna"])
         token = client.post(
             "/api/auth/login", json={"username": "anna", "password": passwords["anna"]}
         ).json()["token"]

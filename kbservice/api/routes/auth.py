@@ -9,8 +9,8 @@ from fastapi import APIRouter, Depends, Response
 
 from kbservice.api.deps import (
     TOKEN_COOKIE,
-    CurrentUser,
     ServiceDep,
+    SignedInUser,
     TokenDep,
     client_address,
 )
@@ -47,7 +47,7 @@ def user_public(service: CellService, user: User) -> UserPublic:
     "/auth/login",
     operation_id="login",
     response_model=SessionToken,
-    responses=errors(401, 429),
+    responses=errors(401, 429, own_password=False),
     summary="Log in: exchange a user name and password for a session token",
 )
 def login(
@@ -80,12 +80,12 @@ def login(
     "/auth/logout",
     operation_id="logout",
     response_model=Done,
-    responses=errors(401),
+    responses=errors(401, own_password=False),
     summary="Log out: revoke this session token",
 )
-def logout(user: CurrentUser, service: ServiceDep, token: TokenDep, response: Response) -> Done:
+def logout(user: SignedInUser, service: ServiceDep, token: TokenDep, response: Response) -> Done:
     """Revoke the token the request carries."""
-    assert token is not None  # CurrentUser checked it
+    assert token is not None  # SignedInUser checked it
     service.tokens.revoke(token)
     response.delete_cookie(TOKEN_COOKIE, path="/api")
     return Done(detail=f"{user.username} logged out")
@@ -95,12 +95,12 @@ def logout(user: CurrentUser, service: ServiceDep, token: TokenDep, response: Re
     "/auth/password",
     operation_id="change_password",
     response_model=Done,
-    responses=errors(400, 401, 429),
+    responses=errors(400, 401, 429, own_password=False),
     summary="Change the password (revokes every session token of the user)",
 )
 def change_password(
     change: PasswordUpdate,
-    user: CurrentUser,
+    user: SignedInUser,
     service: ServiceDep,
     client: Annotated[str, Depends(client_address)],
 ) -> Done:
@@ -127,9 +127,9 @@ def change_password(
     "/me",
     operation_id="me",
     response_model=UserPublic,
-    responses=errors(401),
+    responses=errors(401, own_password=False),
     summary="The logged-in user, their role and the worker they are",
 )
-def me(user: CurrentUser, service: ServiceDep) -> UserPublic:
+def me(user: SignedInUser, service: ServiceDep) -> UserPublic:
     """Return the current user."""
     return user_public(service, user)

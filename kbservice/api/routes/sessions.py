@@ -13,7 +13,7 @@ from fastapi import APIRouter, Header, Query, WebSocket, WebSocketDisconnect, st
 from fastapi.responses import StreamingResponse
 from starlette.concurrency import run_in_threadpool
 
-from kbservice.api.deps import TOKEN_COOKIE, CurrentUser, ServiceDep, authenticate
+from kbservice.api.deps import TOKEN_COOKIE, CurrentUser, ServiceDep, authorize
 from kbservice.api.errors import errors
 from kbservice.api.schemas.sessions import (
     CompletionCreate,
@@ -248,7 +248,7 @@ async def session_events_socket(
     token = header[7:] if header.lower().startswith("bearer ") else None
     token = token or websocket.cookies.get(TOKEN_COOKIE)
     try:
-        user: User = await run_in_threadpool(authenticate, service, token)
+        user: User = await run_in_threadpool(authorize, service, token)
         record = await run_in_threadpool(service.session_store.get, session_id)
         await run_in_threadpool(
             service.guard.check,

@@ -36,7 +36,8 @@ def test_login_returns_a_token_and_an_httponly_cookie(shared_cell: Cell) -> None
     assert body["token_type"] == "bearer" and len(body["token"]) >= 40
     assert body["user"]["role"] == "worker"
     assert body["user"]["worker"]["iri"].endswith("#worker_anna")
-    assert body["user"]["password_change_required"] is True  # a demo one-time password
+    # the test cells replace the demo users' one-time passwords (as every cell demands first)
+    assert body["user"]["password_change_required"] is False
     cookie = response.headers["set-cookie"]
     assert "soho_token=" in cookie and "HttpOnly" in cookie and "SameSite=strict" in cookie
     me = shared_cell.client.get("/api/me", headers={"Authorization": f"Bearer {body['token']}"})
@@ -81,6 +82,7 @@ def quiet_cell(tmp_path: Path, service_cache: Path) -> Iterator[TestClient]:
     )
     service = CellService(settings, announce=lambda _: None)
     service.users.add("dora", PASSWORD, role=Role.SUPERVISOR)
+    service.users.add("eve", PASSWORD, role=Role.SUPERVISOR, must_change_password=True)
     with TestClient(create_app(settings, service=service)) as client:
         yield client
 
@@ -133,3 +135,24 @@ def test_password_change_checks_the_current_one_and_revokes_tokens(
         "/api/auth/login", json={"username": "dora", "password": "a brand new password"}
     )
     assert again.status_code == 200 and again.json()["user"]["password_change_required"] is False
+
+
+def test_a_one_time_password_opens_nothing_but_its_own_replacement(quiet_cell: TestClient) -> None:
+    login = quiet_cell.post("/api/auth/login", json={"username": "eve", "password": PASSWORD})
+    assert login.status_code == 200 and login.json()["user"]["password_change_required"] is True
+    headers = {"Authorization": f"Bearer {login.json()['token']}"}
+    body = _error(quiet_cell.get("/api/audit", headers=headers), 403, "password-change-required")
+    assert "POST /api/auth/password" in body["hint"]
+    assert quiet_cell.get("/api/me", headers=headers).json()["username"] == "eve"
+    changed = quiet_cell.post(
+        "/api/auth/password",
+        headers=headers,
+        json={"current_password": PASSWORD, "new_password": "eve's very own password"},
+    )
+    assert changed.status_code == 200, changed.text
+    again = quiet_cell.post(
+        "/api/auth/login", json={"username": "eve", "password": "eve's very own password"}
+    ).json()
+    assert again["user"]["password_change_required"] is False
+    audit = quiet_cell.get("/api/audit", headers={"Authorization": f"Bearer {again['token']}"})
+    assert audit.status_code == 200, audit.text

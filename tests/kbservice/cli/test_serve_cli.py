@@ -72,6 +72,19 @@ def test_serve_runs_the_case_study_and_keeps_secrets_out_of_the_log(
                 "/api/auth/login", json={"username": "supervisor", "password": supervisor}
             )
             assert login.status_code == 200, login.text
+            headers = {"Authorization": f"Bearer {login.json()['token']}"}
+            # a one-time password opens nothing but its own replacement
+            refused = client.get("/api/workers", headers=headers)
+            assert refused.status_code == 403, refused.text
+            assert refused.json()["error"] == "password-change-required"
+            own = "the supervisor's own password"
+            changed = client.post(
+                "/api/auth/password",
+                headers=headers,
+                json={"current_password": supervisor, "new_password": own},
+            )
+            assert changed.status_code == 200, changed.text
+            login = client.post("/api/auth/login", json={"username": "supervisor", "password": own})
             token = login.json()["token"]
             headers = {"Authorization": f"Bearer {token}"}
             assert client.get("/api/workers", headers=headers).status_code == 200
@@ -87,7 +100,7 @@ def test_serve_runs_the_case_study_and_keeps_secrets_out_of_the_log(
     assert process.returncode == 0
     log = "".join(lines[banner_end:])
     assert "GET /api/workers" in log and "cell service closed" in log
-    assert token not in log and supervisor not in log
+    assert token not in log and supervisor not in log and own not in log
     assert "token=***" in log
 
 

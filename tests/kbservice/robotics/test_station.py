@@ -227,8 +227,9 @@ def test_a_stabilizing_robot_holds_until_released_then_lets_go(catalog: RobotCat
         ((when, result, code, measured),) = recorder.outcomes
         assert result is RobotResult.SUCCEEDED, code
         assert 500.0 < when < 560.0 and measured == pytest.approx(when)
-        # it lets go and retreats after the release, not before
-        assert [t for t, *_ in recorder.statuses if 10.0 < t < 500.0] == []
+        # it lets go and retreats after the release, not before (nothing between the hold's
+        # start, however long the approach took, and the release)
+        assert [t for t, *_ in recorder.statuses if holding[0] < t < 500.0] == []
         assert [a for t, a, *_ in recorder.statuses if t >= 500.0]
         port.release("t1")  # a second release of a finished task is ignored
         clock.wait(2_000.0, threading.Event())

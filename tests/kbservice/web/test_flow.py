@@ -73,3 +73,34 @@ def test_a_novice_runs_a_batch_from_login_to_finish(browser: Browser, web_cell: 
     finally:
         context.close()
         stop_sessions(web_cell)
+
+
+def test_a_one_time_password_is_replaced_at_the_first_login(
+    browser: Browser, web_cell: Cell
+) -> None:
+    # bruno's account as an administrator hands it out: a one-time password to replace
+    web_cell.service.users.set_password("bruno", "handed out today", must_change=True)
+    context = device(browser)
+    try:
+        page = context.new_page()
+        page.goto(web_cell.url)
+        page.fill("#username", "bruno")
+        page.fill("#password", "handed out today")
+        page.click("form.login button[type=submit]")
+        page.wait_for_selector("#password-title", timeout=20_000)
+        page.fill("#new-password", "bruno's own password")
+        page.fill("#repeat-password", "bruno's own pasword")
+        page.click("form.login button[type=submit]")
+        page.wait_for_selector("text=The two passwords differ")
+        page.fill("#repeat-password", "bruno's own password")
+        page.click("form.login button[type=submit]")
+        page.wait_for_selector(".goal-screen", timeout=20_000)
+        assert web_cell.login("bruno", "bruno's own password")
+        web_cell.passwords["bruno"] = "bruno's own password"  # for the module's later tests
+        # the one-time password no longer opens the account
+        refused = web_cell.client.post(
+            "/api/auth/login", json={"username": "bruno", "password": "handed out today"}
+        )
+        assert refused.status_code == 401
+    finally:
+        context.close()

@@ -95,7 +95,16 @@ class App {
       fill(this.root, h("p", { class: "notice error" }, error.detail, " ", error.hint));
       return;
     }
+    if (this.me.password_change_required) {
+      // the one-time password is needed to replace it: ask for it again
+      this.showLogin("Log in with your one-time password to choose your own.");
+      return;
+    }
     await this.home();
+  }
+
+  showPasswordChange(username, current) {
+    this.show(passwordScreen(this, username, current));
   }
 
   async home() {
@@ -148,6 +157,10 @@ function loginScreen(app, message) {
         await post("/api/auth/login", { username: user.value.trim(), password: password.value },
           { quiet401: true });
         app.me = await get("/api/me");
+        if (app.me.password_change_required) {
+          app.showPasswordChange(user.value.trim(), password.value);
+          return;
+        }
         await app.home();
       } catch (e) {
         fill(error, e.detail || "Login failed", e.hint ? ` (${e.hint})` : "");
@@ -160,6 +173,43 @@ function loginScreen(app, message) {
   error,
   h("button", { class: "primary big", type: "submit" }, "Log in"));
   return { el: h("main", { class: "center" }, form), start: () => user.focus() };
+}
+
+function passwordScreen(app, username, current) {
+  const error = h("p", { class: "form-error", role: "alert" });
+  const fresh = h("input", { id: "new-password", name: "new-password", type: "password",
+    autocomplete: "new-password", required: true, minlength: 10 });
+  const again = h("input", { id: "repeat-password", name: "repeat-password", type: "password",
+    autocomplete: "new-password", required: true });
+  const form = h("form", { class: "login card", "aria-labelledby": "password-title",
+    onsubmit: async (event) => {
+      event.preventDefault();
+      fill(error);
+      if (fresh.value !== again.value) {
+        fill(error, "The two passwords differ; type the same one twice.");
+        again.focus();
+        return;
+      }
+      try {
+        await post("/api/auth/password", { current_password: current,
+          new_password: fresh.value }, { quiet401: true });
+        // a password change ends every session: log in again with the new one
+        await post("/api/auth/login", { username, password: fresh.value }, { quiet401: true });
+        app.me = await get("/api/me");
+        await app.home();
+      } catch (e) {
+        fill(error, e.detail || "The password could not be changed", e.hint ? ` (${e.hint})` : "");
+      }
+    } },
+  h("h1", { id: "password-title" }, "Choose your password"),
+  h("p", {}, `Hello ${username}: you logged in with a one-time password. Choose your own ` +
+    "(at least 10 characters; a few unrelated words work well)."),
+  h("label", { for: "new-password" }, "New password"), fresh,
+  h("label", { for: "repeat-password" }, "New password again"), again,
+  error,
+  h("button", { class: "primary big", type: "submit" }, "Save and continue"),
+  h("button", { class: "link", type: "button", onclick: () => app.logout() }, "Log out"));
+  return { el: h("main", { class: "center" }, form), start: () => fresh.focus() };
 }
 
 function goalScreen(app, sessions) {
