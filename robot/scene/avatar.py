@@ -186,10 +186,13 @@ def avatar_motion_for(
     targets = [_work_point(layout.place(name)) for name in task.locations]
     current = start or AvatarPose(x=min(max(targets[0].x, lane.x_min), lane.x_max), y=lane.y)
     walk_time = 0.0
-    previous_x = current.x
+    previous = (current.x, current.y)
     for target in targets:
-        walk_time += abs(_lane_x(target, lane.x_min, lane.x_max) - previous_x) / lane.walking_speed
-        previous_x = _lane_x(target, lane.x_min, lane.x_max)
+        x = _lane_x(target, lane.x_min, lane.x_max)
+        # the whole step counts, into the lane too: a worker standing back from the table at the
+        # right x still walks up to it (a path that jumped there let her teleport at the robot)
+        walk_time += math.hypot(x - previous[0], lane.y - previous[1]) / lane.walking_speed
+        previous = (x, lane.y)
     work_time = max(task.duration_s - walk_time, 0.0) / len(targets)
     reach_time = min(0.6, work_time / 3)
     frames = [AvatarKeyframe(start_time, current)]
@@ -197,7 +200,7 @@ def avatar_motion_for(
     for target in targets:
         x = _lane_x(target, lane.x_min, lane.x_max)
         stand = AvatarPose(x=x, y=lane.y)
-        t += abs(x - frames[-1].pose.x) / lane.walking_speed
+        t += math.hypot(x - frames[-1].pose.x, lane.y - frames[-1].pose.y) / lane.walking_speed
         frames.append(AvatarKeyframe(t, stand))
         reach = reach_pose(x, lane.y, target, geometry)
         t += reach_time

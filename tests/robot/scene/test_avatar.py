@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import pybullet as pb
@@ -76,6 +77,21 @@ def test_a_human_task_walks_reaches_and_works(layout: StationLayout) -> None:
         for t in range(60, 90)
     )
     assert path.pose_at(20.0).x == pytest.approx(2.70)  # ends standing at P3
+
+
+def test_a_worker_standing_back_walks_up_to_the_table_never_faster_than_walking(
+    layout: StationLayout,
+) -> None:
+    lane = layout.worker_lane
+    task = HumanTask("pickplace_p0p3", locations=("P0", "P3"), duration_s=12.0)
+    at_p0 = avatar_motion_for(task, layout).pose_at(0.0)
+    back = AvatarPose(x=at_p0.x, y=lane.y + 0.8)  # stepped back, right in front of P0
+    path = avatar_motion_for(task, layout, start=back, start_time=5.0)
+    frames = path.keyframes
+    for before, after in itertools.pairwise(frames):
+        step = math.hypot(after.pose.x - before.pose.x, after.pose.y - before.pose.y)
+        assert step <= lane.walking_speed * (after.t - before.t) + 1e-9, (before, after)
+    assert path.pose_at(5.0) == back and path.end_time == pytest.approx(17.0)
 
 
 def test_scripted_walks_and_path_validation() -> None:
