@@ -465,6 +465,8 @@ def complete(
     comes back complete and consistent, a solution the search can start from.
     """
     add_hint(pm, assignment, inactive=False)
+    if not any(entry.end.index == pm.makespan.index for entry in pm.vars):
+        pm.model.add_hint(pm.makespan, assignment.makespan)  # the plan's own, not any above it
     solver = _solver(options, time_limit, "fixed")
     solver.parameters.fix_variables_to_their_hinted_value = True
     solver.parameters.stop_after_first_solution = True

@@ -100,6 +100,10 @@ def test_a_plan_built_outside_the_model_is_checked_and_completed_by_it() -> None
     )
     completed = complete(pm, scrambled, time_limit=5.0, options=SolveOptions())
     assert completed is not None and completed.makespan == assignment.makespan
+    # the makespan is the plan's, not anything above it the model would allow
+    longer = replace(assignment, makespan=assignment.makespan + 50)
+    stretched = complete(pm, longer, time_limit=5.0, options=SolveOptions())
+    assert stretched is not None and stretched.makespan == assignment.makespan + 50
     kept = [(v.start, v.end) for v in completed.candidates if v.active]
     assert kept == [(v.start, v.end) for v in assignment.candidates if v.active]
 
