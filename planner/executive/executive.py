@@ -377,7 +377,7 @@ class Executive:
         missed = self._run.dispatcher.missed(now_u - _EPS)
         if not missed:
             return False
-        closed = ", ".join(f"{p} (by {self._run.dispatcher.window(p)[1]:g})" for p in missed[:3])
+        closed = ", ".join(f"{point} (by {upper:g})" for point, upper in missed[:3])
         self._repair = PendingRepair(
             FailureKind.MISSED,
             "",

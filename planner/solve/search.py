@@ -98,12 +98,11 @@ class Assignment:
 
 @dataclass(frozen=True, slots=True)
 class Start:
-    """A complete plan the search starts from: its objective value (in the objective's integer
-    units) and a lower bound on that objective if one is known (-inf otherwise)."""
+    """A complete plan the search starts from, with its objective value (in the objective's
+    integer units)."""
 
     assignment: Assignment
     value: int
-    bound: float = -math.inf
 
 
 @dataclass(slots=True)
@@ -354,16 +353,14 @@ def _from_start(
     constructive search would spend the time rebuilding what is given. CP-SAT's portfolio
     (neighbourhood search) improves it while its LP-heavy search bounds it on the other core."""
     recorder.given(start.value)
-    best: _Result = (Outcome.FEASIBLE, start.assignment, start.value, start.bound)
-    bounding = None
-    if start.bound == -math.inf:
-        bounding = BackgroundBound(
-            pm,
-            objective,
-            time_limit=remaining(),
-            deterministic_limit=min(START_BOUND_WORK, budget),
-            options=options,
-        )
+    best: _Result = (Outcome.FEASIBLE, start.assignment, start.value, -math.inf)
+    bounding = BackgroundBound(
+        pm,
+        objective,
+        time_limit=remaining(),
+        deterministic_limit=min(START_BOUND_WORK, budget),
+        options=options,
+    )
     add_hint(pm, start.assignment)
     cap = pm.model.add(objective.expr <= start.value)
     solver = _solver(options, remaining(), None)
@@ -375,13 +372,12 @@ def _from_start(
     if result[0] is Outcome.INFEASIBLE:  # nothing better than the start exists
         result = (Outcome.OPTIMAL, None, None, float(start.value))
     best = _merge(best, result)
-    if bounding is not None:
-        if best[0] is Outcome.OPTIMAL:
-            bounding.stop()
-        bound = bounding.result()
-        best = (best[0], best[1], best[2], max(best[3], bound))
-        if best[2] is not None and bound >= best[2]:
-            best = (Outcome.OPTIMAL, *best[1:])
+    if best[0] is Outcome.OPTIMAL:
+        bounding.stop()
+    bound = bounding.result()
+    best = (best[0], best[1], best[2], max(best[3], bound))
+    if best[2] is not None and bound >= best[2]:
+        best = (Outcome.OPTIMAL, *best[1:])
     return best
 
 
@@ -465,8 +461,7 @@ def complete(
     comes back complete and consistent, a solution the search can start from.
     """
     add_hint(pm, assignment, inactive=False)
-    if not any(entry.end.index == pm.makespan.index for entry in pm.vars):
-        pm.model.add_hint(pm.makespan, assignment.makespan)  # the plan's own, not any above it
+    pm.model.add_hint(pm.makespan, assignment.makespan)  # the plan's own, not any above it
     solver = _solver(options, time_limit, "fixed")
     solver.parameters.fix_variables_to_their_hinted_value = True
     solver.parameters.stop_after_first_solution = True
@@ -575,7 +570,7 @@ def run_stage(
             recorder.given(start.value)
         best = _solve(pm, _solver(options, time_limit, None), recorder)
         if start is not None:
-            best = _merge((Outcome.FEASIBLE, start.assignment, start.value, start.bound), best)
+            best = _merge((Outcome.FEASIBLE, start.assignment, start.value, -math.inf), best)
     else:
         best = _sequential(pm, objective, options, time_limit, recorder, start=start)
     outcome, assignment, value, bound = best

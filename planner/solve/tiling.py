@@ -287,7 +287,8 @@ def _periodic(
 
     The block's own best plan packs its agents from its first to its last time unit, so its
     copies cannot overlap at all; a slightly longer block whose ends interleave with the next
-    copy's start makes the repeated plan shorter (20 pallets: 5 × 502 = 2 510, periodic 2 415).
+    copy's start makes the repeated plan shorter (20 pallets: 502 every 502 gives 2 510, a 540
+    block every 483 gives 2 472).
     The block's model gets a period variable P and, on every unary timeline, the intervals of a
     copy shifted by P in the same no-overlap as the block's own; it minimizes
     (copies − 1)·P + makespan from the plain tiling. Timelines whose legal gaps are not one plain
@@ -329,8 +330,8 @@ def _periodic(
     total = (copies - 1) * period + block.makespan - block.origin
     add_hint(block, solution)
     model.add_hint(period, shift)
-    # CP-SAT's LP-based search finds the interleaving (2 510 → 2 480 in a second) where the
-    # single worker's phases, capped by a small deterministic budget, found none
+    # CP-SAT's LP-based search finds the interleaving where the single worker's phases, capped
+    # by a small deterministic budget, found none
     assert options.deterministic_limit is not None
     return run_subsolver(
         block,

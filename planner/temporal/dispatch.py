@@ -119,9 +119,11 @@ class Dispatcher:
         ]
         return out[:limit]
 
-    def missed(self, now: float) -> list[str]:
-        """Return the pending controllable points whose window closed before `now`."""
-        return [p for p in self._candidates() if self.window(p)[1] < now]
+    def missed(self, now: float) -> list[tuple[str, float]]:
+        """Return the pending controllable points whose window closed before `now`, each with
+        the latest time it had."""
+        latest = ((p, self.window(p)[1]) for p in self._candidates())
+        return [(p, upper) for p, upper in latest if upper < now]
 
     def pending_before(self, point: str) -> set[str]:
         """Return the pending points that must happen no later than `point`."""
