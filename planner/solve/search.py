@@ -44,9 +44,14 @@ class SolveOptions:
     warmup: float = 0.1  # CP-SAT deterministic time of the single worker's warm-up phase
 
 
-#: The least deterministic budget left after the warm-up for which the LP-based search runs
-#: first: it needs about 3–8 units to prove a compiled 4-pallet batch (a 40-60 s time limit).
-LP_SEARCH_BUDGET = 8.0
+#: The least deterministic budget left after the warm-up for which the proof searches run
+#: first (a time limit of 40 s or more): restarts without the LP, then the LP-based search.
+#: Below it, objective lower-bound search and the portfolio share the budget, which settles
+#: the generated families and the 1-3 pallet batches best.
+PROOF_SEARCH_BUDGET = 8.0
+#: The restarts' share of the budget left after the warm-up (Carla's batch needs ~90 units of
+#: a 600 s limit's 120).
+RESTART_SHARE = 0.8
 
 #: Deterministic time per wall-clock second of the default single-worker budget: about what
 #: CP-SAT does in a second on the 2-core benchmark machine under load (0.2–0.4 when idle), so the
@@ -299,20 +304,23 @@ def _sequential(
         if best[1] is not None:
             add_hint(pm, best[1])  # the later phases start from the constructed plan
     # Phases: (subsolver, symmetry level, share of the time left). On models the warm-up solves,
-    # given a budget for it, the LP-based search goes first: it proves the case study's batches
-    # (4 pallets: 4-22 s) where objective lower-bound search stalls a few percent below the
-    # optimum, but on a short budget it leaves the portfolio too little to improve; lower-bound
-    # search then proves assignment-like optima, and CP-SAT's portfolio (with large-neighbourhood
-    # search) improves what is left. Models too large for the warm-up skip the LP search (it
-    # neither improves their constructed plan nor bounds it well). The portfolio goes first on
-    # models with more unification choices than candidates, where lower-bound search stalls.
+    # given a budget for them, two proof searches go first. Restarts without the LP (CP-SAT's
+    # `quick_restart_no_lp`) prove the case study's 4-pallet batches — Anna's in 1.5
+    # deterministic units, Bruno's in 3, Carla's in ~90 — where the LP's bound stalls a few
+    # units below the optimum (Carla: 410 against 416; the LP-based search had not closed it in
+    # 11 minutes); the LP-based search then raises the bound of what they leave open. Objective
+    # lower-bound search proves assignment-like optima, and CP-SAT's portfolio (with
+    # large-neighbourhood search) improves what is left. Models too large for the warm-up skip
+    # the proof searches (they neither improve their constructed plan nor bound it well). The
+    # portfolio goes first on models with more unification choices than candidates, where
+    # lower-bound search stalls.
     merges = sum(len(v.merges) for v in pm.vars)
     proofs: list[tuple[str | None, int, float]] = [
         ("objective_lb_search", 4, 0.5),
         (None, 2, 1.0),
     ]
-    if not constructed and left >= LP_SEARCH_BUDGET:
-        proofs.insert(0, ("default_lp", 2, 0.8))
+    if not constructed and left >= PROOF_SEARCH_BUDGET:
+        proofs[:0] = [("quick_restart_no_lp", 2, RESTART_SHARE), ("default_lp", 2, 0.8)]
     if merges > len(pm.vars):
         proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
     for subsolver, symmetry, fraction in proofs:
@@ -551,15 +559,16 @@ def run_stage(
     With one worker the search runs in deterministic phases: a short warm-up without the LP
     relaxation (`SolveOptions.warmup`, in CP-SAT's deterministic time: it finds good plans fast
     and settles small problems), a constructive first plan if there is none yet, then phases
-    capped by the best plan: CP-SAT's LP-based search (only when the warm-up found a plan and
-    at least `LP_SEARCH_BUDGET` deterministic units are left; 80 % of them), objective
-    lower-bound search (with CP-SAT's symmetry reasoning in search, which identical pallets
-    need; half of what is left) and CP-SAT's portfolio interleaved in the one thread (the
-    rest). Each phase's share is taken both of the wall-clock time and of the deterministic
-    budget (`SolveOptions.deterministic_limit`). More workers run the portfolio in
-    parallel. A `start` (a complete plan built outside the search, a tiling say, with its
-    objective value in the objective's integer units) replaces the warm-up and the first plan:
-    LP-based search bounds it, the portfolio improves it (`_from_start`).
+    capped by the best plan: when the warm-up found a plan and at least `PROOF_SEARCH_BUDGET`
+    deterministic units are left, restarts without the LP (80 % of them) and CP-SAT's LP-based
+    search (80 % of the rest); then objective lower-bound search (with CP-SAT's symmetry
+    reasoning in search, which identical pallets need; half of what is left) and CP-SAT's
+    portfolio interleaved in the one thread (the rest). Each phase's share is taken both of the
+    wall-clock time and of the deterministic budget (`SolveOptions.deterministic_limit`). More
+    workers run the portfolio in parallel. A `start` (a complete plan built outside the search,
+    a tiling say, with its objective value in the objective's integer units) replaces the
+    warm-up and the first plan: LP-based search bounds it, the portfolio improves it
+    (`_from_start`).
     """
     pm.model.minimize(objective.expr)
     recorder = _Recorder(objective.divisor, started, stage, progress)

@@ -23,6 +23,7 @@ from tests.conftest import ONTOLOGIES
 
 pytestmark = pytest.mark.needs_java
 WORKERS = ("worker_anna", "worker_bruno", "worker_carla")
+BATCH = ["0218", "1121", "1122", "1121"]
 
 
 @pytest.fixture(scope="module")
@@ -96,6 +97,21 @@ def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
     assert validate_plan(result.domain, result.problem, plan).valid
     # never worse than the pairs one after the other (the search started from at most that)
     assert plan.metrics.makespan is not None and plan.metrics.makespan <= 4 * pair.metrics.makespan
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("worker", ["worker_anna", "worker_bruno"])
+def test_a_four_pallet_batch_is_proven_optimal(cell: compiler.Compiler, worker: str) -> None:
+    """With a minute, restarts without the LP prove the batch (Anna's in ~5 s, Bruno's in ~12 s
+    here). Carla's needs ~90 deterministic units, a 600 s limit (~130 s of work): too long for
+    the suite, so `bench/plan.py --families compiled --cases "worker_carla 4" --time-limit 600`
+    records it (docs/benchmarks/plan.md)."""
+    result = cell.compile(BATCH, worker)
+    plan = solve(result.domain, result.problem, options=SolveOptions(time_limit=60))
+    assert plan.status is PlanStatus.OPTIMAL, (plan.metrics.makespan, plan.metrics.bound)
+    assert plan.metrics.gap == 0
+    assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+    assert validate_plan(result.domain, result.problem, plan).valid
 
 
 def test_the_expert_gets_more_of_the_shared_work_than_the_novice(cell: compiler.Compiler) -> None:
