@@ -100,6 +100,22 @@ def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("worker", WORKERS)
+@pytest.mark.parametrize("pallets", [3, 4])
+def test_three_and_four_pallet_batches_validate_and_are_controllable(
+    cell: compiler.Compiler, worker: str, pallets: int
+) -> None:
+    """A short limit gives a plan, not always a proof: it must still be a plan of the batch."""
+    result = cell.compile(BATCH[:pallets], worker)
+    plan = solve(result.domain, result.problem, options=SolveOptions(time_limit=3))
+    assert plan.status.has_plan, plan.status
+    assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
+    assert validate_plan(result.domain, result.problem, plan).valid
+    goals = {t.id for t in plan.timeline("Goal").tokens}
+    assert goals == {f"g{i}" for i in range(pallets)}
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("worker", ["worker_anna", "worker_bruno"])
 def test_a_four_pallet_batch_is_proven_optimal(cell: compiler.Compiler, worker: str) -> None:
     """With a minute, restarts without the LP prove the batch (Anna's in ~5 s, Bruno's in ~12 s
