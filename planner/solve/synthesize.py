@@ -46,12 +46,13 @@ from planner.solve.tiling import tile
 #: Share of the time limit a repeated block of goals may take to be planned alone (the rest goes
 #: to the whole problem's search from the tiled plan; see planner.solve.tiling).
 TILE_SHARE = 0.8
-#: Tiling needs time: at 10 s the block's plan is a coin flip (a 4-pallet batch in ~2 s: 576
-#: or 788 against its optimum 502), and a poor one tiled is worse than the whole problem searched
-#: directly (20 pallets: 3 860 against 3 327); from 20 s it wins on every shift measured (8-20
-#: pallets: 4-11 % above the bound against 27-43 %). The tiled plan, checked and completed by the
-#: whole model, is then the search's start, returned if nothing better is found in time.
-TILE_MIN_SECONDS = 20.0
+#: Tiling needs a few seconds for the block: since the tiled plan is checked and completed by the
+#: whole model and is the search's start, a 10 s limit tiles every shift better than the whole
+#: problem searched directly (8-20 pallets: 11-16 % above the bound against 31-44 %; measured
+#: 2026-12-23, docs/benchmarks/plan.md). Before that, a 10 s block was a coin flip (576 or 788
+#: against its optimum 502) and a poor one tiled could be worse than no tiling (3 860 against
+#: 3 327 for 20 pallets).
+TILE_MIN_SECONDS = 10.0
 
 
 @dataclass(frozen=True, slots=True)

@@ -83,7 +83,7 @@ def test_a_long_repetitive_shift_starts_from_its_batch_plan_repeated(
     pair, _ = _plan(cell, ["0218", "1121"], "worker_carla")
     assert pair.status is PlanStatus.OPTIMAL and pair.metrics.makespan is not None
     result = cell.compile(["0218", "1121"] * 4, "worker_carla")
-    # tiling needs a limit of at least 20 s; the deterministic budget ends the search sooner
+    # tiling needs a limit of at least 10 s; the deterministic budget ends the search sooner
     options = SolveOptions(time_limit=30, deterministic_limit=2.0)
     plan = solve(result.domain, result.problem, options=options)
     (note,) = [n for n in plan.notes if n.startswith("first plan:")]
