@@ -207,7 +207,9 @@ class PlanMetrics:
 
     `makespan` is the nominal cycle time (contingent durations at nominal), `worst_case_makespan`
     the earliest finish with every contingent duration at its upper bound. `objective`, `bound` and
-    `gap` are the solver's, in the objective's own units. Timing fields are wall-clock seconds.
+    `gap` are the solver's, in the objective's own units, except that a nominal makespan's
+    objective is the schedule's makespan where that ends sooner than the solver's times. Timing
+    fields are wall-clock seconds.
     """
 
     makespan: int | None = None

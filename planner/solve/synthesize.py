@@ -356,7 +356,21 @@ def _solve_once(ctx: _Context, expansion: Expansion, objective: ObjectiveSpec, t
         and not expansion.truncated
     )
     status = _status(guarantee, proven=proven)
+    if stages == (Objective(),):
+        plan = replace(plan, metrics=schedule_makespan_as_objective(plan.metrics))
     return replace(plan, status=status, notes=(*notes, *plan.notes))
+
+
+def schedule_makespan_as_objective(metrics: PlanMetrics) -> PlanMetrics:
+    """Return the metrics of a nominal-makespan plan with the objective (and gap) of its
+    schedule when that ends sooner than the solver's value: the earliest-start schedule of the
+    plan's network can finish before the solver's own times (a tiled 20-pallet start: 2 772
+    against 2 777), and the plan's makespan, bound and gap must then agree."""
+    makespan, objective, bound = metrics.makespan, metrics.objective, metrics.bound
+    if makespan is None or objective is None or makespan >= objective:
+        return metrics
+    gap = None if bound is None else _gap(float(makespan), bound)
+    return replace(metrics, objective=float(makespan), gap=gap)
 
 
 def _status(guarantee: Guarantee, *, proven: bool) -> PlanStatus:

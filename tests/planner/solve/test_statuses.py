@@ -20,9 +20,10 @@ from planner.domain.model import (
     TokenSpec,
     Value,
 )
-from planner.domain.plan import Guarantee, PlanStatus
+from planner.domain.plan import Guarantee, PlanMetrics, PlanStatus
 from planner.examples import assignment_family
 from planner.solve import SolveOptions, solve
+from planner.solve.synthesize import schedule_makespan_as_objective
 from tests.planner.builders import U, agent, build, fact, functional, goal, rel, rule, spec
 
 K = RelationKind
@@ -185,3 +186,18 @@ def test_a_hand_over_needs_reaction_so_the_guarantee_is_dynamic_not_strong() -> 
     assert plan.status is PlanStatus.OPTIMAL
     assert plan.guarantee is Guarantee.DYNAMIC
     assert "not strongly controllable" in plan.guarantee_reason
+
+
+def test_a_schedule_that_ends_sooner_than_the_solver_said_gives_the_objective_and_the_gap() -> None:
+    solver_said = PlanMetrics(makespan=2772, objective=2777.0, bound=2342.0, gap=435 / 2777)
+    agreed = schedule_makespan_as_objective(solver_said)
+    assert agreed.objective == 2772.0 and agreed.bound == 2342.0
+    assert agreed.gap == pytest.approx(430 / 2772)
+    as_said = PlanMetrics(makespan=416, objective=416.0, bound=416.0, gap=0.0)
+    assert schedule_makespan_as_objective(as_said) == as_said
+
+
+def test_every_solved_makespan_plan_reports_its_own_makespan_as_objective() -> None:
+    domain, problem = assignment_family(10, seed=1)
+    plan = solve(domain, problem, options=SolveOptions(time_limit=5))
+    assert plan.metrics.objective == plan.metrics.makespan
