@@ -48,8 +48,8 @@ from planner.solve.tiling import tile
 TILE_SHARE = 0.8
 #: Tiling needs a few seconds for the block: since the tiled plan is checked and completed by the
 #: whole model and is the search's start, a 10 s limit tiles every shift better than the whole
-#: problem searched directly (8-20 pallets: 11-16 % above the bound against 31-44 %; measured
-#: 2026-12-23, docs/benchmarks/plan.md). Before that, a 10 s block was a coin flip (576 or 788
+#: problem searched directly (8-20 pallets: 4-7 % above the bound against 31-44 %; measured
+#: 2026-12-24, docs/benchmarks/plan.md). Before that, a 10 s block was a coin flip (576 or 788
 #: against its optimum 502) and a poor one tiled could be worse than no tiling (3 860 against
 #: 3 327 for 20 pallets).
 TILE_MIN_SECONDS = 10.0

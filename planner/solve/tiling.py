@@ -36,6 +36,12 @@ from planner.solve.search import (
 MIN_CANDIDATES = 1_000
 #: Share of the tiling's time for planning the block alone; the rest makes it periodic.
 BLOCK_SHARE = 0.3
+#: The block's least deterministic work, up to `BLOCK_MAX_SHARE` of the tiling's: a compiled
+#: 4-pallet block reaches its optimum (502) with about 1 unit and is 10-12 % longer with the 0.4
+#: units 30 % of a 10 s limit gives, which no periodic step recovers in the time left (a 20-pallet
+#: shift at 10 s: 2 772 with 30 %, 2 515 with 70 %).
+BLOCK_MIN_WORK = 1.0
+BLOCK_MAX_SHARE = 0.7
 
 _Key = tuple[object, ...]
 
@@ -115,13 +121,14 @@ def tile(
     work = DETERMINISTIC_PER_SECOND * time_limit
     if options.deterministic_limit is not None:
         work = options.deterministic_limit * time_limit / max(options.time_limit, 1e-9)
+    share = block_share(work)
     block_options = replace(
-        options, time_limit=BLOCK_SHARE * time_limit, deterministic_limit=BLOCK_SHARE * work
+        options, time_limit=share * time_limit, deterministic_limit=share * work
     )
     result = run_stage(
         block,
         block.objective(Objective(durations=durations)),
-        time_limit=BLOCK_SHARE * time_limit,
+        time_limit=share * time_limit,
         options=block_options,
         started=time.perf_counter(),
         stage="block",
@@ -139,9 +146,7 @@ def tile(
         shift,
         copies,
         time_limit=remaining,
-        options=replace(
-            options, time_limit=remaining, deterministic_limit=(1 - BLOCK_SHARE) * work
-        ),
+        options=replace(options, time_limit=remaining, deterministic_limit=(1 - share) * work),
     )
     if periodic is not None:
         again = _least_shift(block_expansion, periodic, block.gaps, copies)
@@ -167,6 +172,11 @@ def tile(
         )
     makespan = solution.makespan + (copies - 1) * shift
     return Tiling(Assignment(tuple(values), makespan), size, copies, shift, solution.makespan)
+
+
+def block_share(work: float) -> float:
+    """Return the share of the tiling's deterministic `work` (and time) the block is planned in."""
+    return min(max(BLOCK_SHARE, BLOCK_MIN_WORK / max(work, 1e-9)), BLOCK_MAX_SHARE)
 
 
 def _keys(expansion: Expansion, goal_ids: list[str]) -> list[_Key]:

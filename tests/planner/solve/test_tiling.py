@@ -4,8 +4,16 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import pytest
+
 from planner.domain.model import Bounds, Problem, ProblemToken, ProblemTokenKind
-from planner.solve.tiling import repeated_block
+from planner.solve.tiling import (
+    BLOCK_MAX_SHARE,
+    BLOCK_MIN_WORK,
+    BLOCK_SHARE,
+    block_share,
+    repeated_block,
+)
 
 
 def _problem(values: list[str], **goal: object) -> Problem:
@@ -37,3 +45,9 @@ def test_goals_tied_to_absolute_times_are_not_tiled() -> None:
     late_fact = _problem(["a", "a"])
     fact = replace(late_fact.tokens[0], start=Bounds(5, 5))
     assert repeated_block(replace(late_fact, tokens=(fact, *late_fact.tokens[1:]))) is None
+
+
+def test_the_block_gets_the_work_its_plan_needs_but_leaves_some_to_the_periodic_step() -> None:
+    assert block_share(10.0) == BLOCK_SHARE  # long limits: the usual share is ≥ 1 unit
+    assert block_share(1.44) * 1.44 == pytest.approx(BLOCK_MIN_WORK)  # a 10 s limit
+    assert block_share(0.5) == BLOCK_MAX_SHARE  # too little for the block: most of it, not all
