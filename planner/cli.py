@@ -208,11 +208,12 @@ def _solve(args: argparse.Namespace) -> int:
     plan = solve(domain, problem, objective=objective, options=options, progress=progress)
     _emit(plan.to_json(), args.output)
     metrics = plan.metrics
+    bound = "—" if metrics.bound is None else f"{metrics.bound:g}"
+    gap = "—" if metrics.gap is None else f"{metrics.gap:.1%}"
     print(
         f"soho plan: {plan.status.value} in {time.perf_counter() - started:.2f} s; guarantee "
         f"{plan.guarantee.value}; makespan {metrics.makespan} (worst case "
-        f"{metrics.worst_case_makespan}); risk {metrics.risk:g}; bound {metrics.bound}; "
-        f"gap {metrics.gap}",
+        f"{metrics.worst_case_makespan}); risk {metrics.risk:g}; bound {bound}; gap {gap}",
         file=sys.stderr,
     )
     for element in plan.unsupported:

@@ -49,6 +49,8 @@ class SolveOptions:
 #: Below it, objective lower-bound search and the portfolio share the budget, which settles
 #: the generated families and the 1-3 pallet batches best.
 PROOF_SEARCH_BUDGET = 8.0
+#: CP-SAT's restarts without the LP relaxation (see `_sequential`).
+RESTARTS = "quick_restart_no_lp"
 #: The restarts' share of the budget left after the warm-up (Carla's batch needs ~90 units of
 #: a 600 s limit's 120).
 RESTART_SHARE = 0.8
@@ -140,7 +142,7 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
     def on_solution_callback(self) -> None:
         seconds = time.perf_counter() - self.started
         objective = self.objective_value / self.divisor
-        bound = self.best_objective_bound / self.divisor
+        bound = max(self.best_objective_bound / self.divisor, self.last_bound)
         self.last_objective, self.last_bound = objective, bound
         self.incumbents.append(Incumbent(seconds, objective, bound))
         if self.progress is not None:
@@ -155,10 +157,14 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
             self.progress(Progress(seconds, self.last_objective, self.last_bound, self.stage))
 
     def on_bound(self, bound: float) -> None:
+        # every phase's bound holds for the whole problem: report the best known, not a later
+        # phase's weaker one
+        if bound / self.divisor <= self.last_bound:
+            return
         self.last_bound = bound / self.divisor
         if self.progress is not None:
             seconds = time.perf_counter() - self.started
-            self.progress(Progress(seconds, self.last_objective, bound / self.divisor, self.stage))
+            self.progress(Progress(seconds, self.last_objective, self.last_bound, self.stage))
 
 
 def read_assignment(solver: cp_model.CpSolver, pm: PlanningModel) -> Assignment:
@@ -320,12 +326,22 @@ def _sequential(
         (None, 2, 1.0),
     ]
     if not constructed and left >= PROOF_SEARCH_BUDGET:
-        proofs[:0] = [("quick_restart_no_lp", 2, RESTART_SHARE), ("default_lp", 2, 0.8)]
+        proofs[:0] = [(RESTARTS, 2, RESTART_SHARE), ("default_lp", 2, 0.8)]
     if merges > len(pm.vars):
         proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
     for subsolver, symmetry, fraction in proofs:
         if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
             break
+        bounding = None
+        if subsolver == RESTARTS:  # their own bound stays far below: the LP's, on the other core
+            bounding = BackgroundBound(
+                pm,
+                objective,
+                time_limit=fraction * remaining(),
+                deterministic_limit=min(START_BOUND_WORK, fraction * left),
+                options=options,
+                report=recorder.on_bound,
+            )
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
         proof = _solver(options, fraction * remaining(), subsolver)
         proof.parameters.max_deterministic_time = fraction * left
@@ -339,6 +355,12 @@ def _sequential(
         if result[0] is Outcome.INFEASIBLE and best[1] is not None:
             result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
         best = _merge(best, result)
+        if bounding is not None:
+            if best[0] is Outcome.OPTIMAL:
+                bounding.stop()
+            best = (best[0], best[1], best[2], max(best[3], bounding.result()))
+        if best[2] is not None and best[3] >= best[2]:
+            best = (Outcome.OPTIMAL, *best[1:])
     return best
 
 
@@ -493,6 +515,7 @@ class BackgroundBound:
         time_limit: float,
         deterministic_limit: float,
         options: SolveOptions,
+        report: Callable[[float], None] | None = None,
     ) -> None:
         model = cp_model.CpModel()
         model.proto.copy_from(pm.model.proto)
@@ -503,6 +526,8 @@ class BackgroundBound:
         self._solver = _solver(options, time_limit, "max_lp")
         self._solver.parameters.max_deterministic_time = max(deterministic_limit, 0.0)
         self._bound = -math.inf
+        if report is not None:  # each improvement as found, for the progress reports
+            self._solver.best_bound_callback = report
         self._thread = threading.Thread(target=self._run, name="lp-bound", daemon=True)
         self._thread.start()
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -48,6 +49,7 @@ def test_plan_writes_the_plan_and_a_gantt_chart_and_prints_progress(
     assert data["status"] == "optimal" and data["seed"] == 3
     assert "incumbent" in result.stderr and "bound" in result.stderr
     assert "soho plan: optimal" in result.stderr
+    assert re.search(r"; bound \d+; gap 0\.0%", result.stderr), result.stderr
     assert chart.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
 
 

@@ -17,7 +17,7 @@ import pytest
 import compiler
 import soho
 from planner.domain.plan import Guarantee, Plan, PlanStatus, TokenKind
-from planner.solve import SolveOptions, solve
+from planner.solve import Progress, SolveOptions, solve
 from planner.validate import validate_plan
 from tests.conftest import ONTOLOGIES
 
@@ -123,9 +123,15 @@ def test_a_four_pallet_batch_is_proven_optimal(cell: compiler.Compiler, worker: 
     the suite, so `bench/plan.py --families compiled --cases "worker_carla 4" --time-limit 600`
     records it (docs/benchmarks/plan.md)."""
     result = cell.compile(BATCH, worker)
-    plan = solve(result.domain, result.problem, options=SolveOptions(time_limit=60))
+    reports: list[Progress] = []
+    options = SolveOptions(time_limit=60)
+    plan = solve(result.domain, result.problem, options=options, progress=reports.append)
     assert plan.status is PlanStatus.OPTIMAL, (plan.metrics.makespan, plan.metrics.bound)
     assert plan.metrics.gap == 0
+    # the progress never reports a weaker bound than one it has reported (the restarts' own
+    # bound stays low; the LP's, computed beside them, is what the reports carry)
+    bounds = [r.bound for r in reports]
+    assert bounds == sorted(bounds) and bounds[-1] <= plan.metrics.makespan
     assert plan.guarantee in (Guarantee.STRONG, Guarantee.DYNAMIC)
     assert validate_plan(result.domain, result.problem, plan).valid
 
