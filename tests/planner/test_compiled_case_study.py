@@ -119,7 +119,7 @@ def test_three_and_four_pallet_batches_validate_and_are_controllable(
 @pytest.mark.parametrize("worker", ["worker_anna", "worker_bruno"])
 def test_a_four_pallet_batch_is_proven_optimal(cell: compiler.Compiler, worker: str) -> None:
     """With a minute, restarts without the LP prove the batch (Anna's in ~5 s, Bruno's in ~12 s
-    here). Carla's needs ~90 deterministic units, a 600 s limit (~130 s of work): too long for
+    here). Carla's needs ~90 deterministic units, a 600 s limit (~100–115 s of work): too long for
     the suite, so `bench/plan.py --families compiled --cases "worker_carla 4" --time-limit 600`
     records it (docs/benchmarks/plan.md)."""
     result = cell.compile(BATCH, worker)
