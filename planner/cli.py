@@ -86,30 +86,33 @@ def configure_parser(parser: argparse.ArgumentParser) -> None:
 
 
 class _Progress:
-    """Print the first incumbent of each stage, then a line at most every half second."""
+    """Print the first incumbent of each stage, then a line at most every half second, unless
+    the gap moved by a point or more (a bound found just after a line is not lost)."""
 
     def __init__(self, stream: TextIO) -> None:
         self.stream = stream
         self.last_print = -1.0
+        self.last_gap: float | None = None
         self.stages: set[str] = set()
 
     def __call__(self, report: object) -> None:
         from planner.solve import Progress
 
         assert isinstance(report, Progress)
+        gap = None
+        if report.objective:
+            gap = max(0.0, (report.objective - report.bound) / abs(report.objective))
         first = report.objective is not None and report.stage not in self.stages
-        if not first and report.seconds - self.last_print < 0.5:
+        moved = gap is not None and (self.last_gap is None or abs(gap - self.last_gap) >= 0.01)
+        if not first and not moved and report.seconds - self.last_print < 0.5:
             return
         if report.objective is not None:
             self.stages.add(report.stage)
-        self.last_print = report.seconds
+        self.last_print, self.last_gap = report.seconds, gap
         incumbent = "-" if report.objective is None else f"{report.objective:g}"
-        gap = ""
-        if report.objective:
-            gap = f"  gap {max(0.0, (report.objective - report.bound) / abs(report.objective)):.1%}"
         print(
             f"[{report.seconds:7.2f} s] {report.stage}: incumbent {incumbent}  "
-            f"bound {report.bound:g}{gap}",
+            f"bound {report.bound:g}{'' if gap is None else f'  gap {gap:.1%}'}",
             file=self.stream,
             flush=True,
         )

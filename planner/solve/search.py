@@ -334,13 +334,13 @@ def _sequential(
             break
         bounding = None
         if subsolver == RESTARTS:  # their own bound stays far below: the LP's, on the other core
-            bounding = BackgroundBound(
+            bounding = _bound_beside(
                 pm,
                 objective,
                 time_limit=fraction * remaining(),
-                deterministic_limit=min(START_BOUND_WORK, fraction * left),
+                work=fraction * left,
                 options=options,
-                report=recorder.on_bound,
+                recorder=recorder,
             )
         cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
         proof = _solver(options, fraction * remaining(), subsolver)
@@ -356,9 +356,7 @@ def _sequential(
             result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
         best = _merge(best, result)
         if bounding is not None:
-            if best[0] is Outcome.OPTIMAL:
-                bounding.stop()
-            best = (best[0], best[1], best[2], max(best[3], bounding.result()))
+            best = _with_bound(best, bounding)
         if best[2] is not None and best[3] >= best[2]:
             best = (Outcome.OPTIMAL, *best[1:])
     return best
@@ -384,12 +382,8 @@ def _from_start(
     (neighbourhood search) improves it while its LP-heavy search bounds it on the other core."""
     recorder.given(start.value)
     best: _Result = (Outcome.FEASIBLE, start.assignment, start.value, -math.inf)
-    bounding = BackgroundBound(
-        pm,
-        objective,
-        time_limit=remaining(),
-        deterministic_limit=min(START_BOUND_WORK, budget),
-        options=options,
+    bounding = _bound_beside(
+        pm, objective, time_limit=remaining(), work=budget, options=options, recorder=recorder
     )
     add_hint(pm, start.assignment)
     cap = pm.model.add(objective.expr <= start.value)
@@ -401,14 +395,40 @@ def _from_start(
     cap.proto.linear.domain[-1] = 2**62
     if result[0] is Outcome.INFEASIBLE:  # nothing better than the start exists
         result = (Outcome.OPTIMAL, None, None, float(start.value))
-    best = _merge(best, result)
+    return _with_bound(_merge(best, result), bounding)
+
+
+def _bound_beside(
+    pm: PlanningModel,
+    objective: ObjectiveExpression,
+    *,
+    time_limit: float,
+    work: float,
+    options: SolveOptions,
+    recorder: _Recorder,
+) -> BackgroundBound:
+    """Start the LP bound of `objective` on the other core, with at most `START_BOUND_WORK` of
+    `work`; each improvement is reported to the progress as found."""
+    return BackgroundBound(
+        pm,
+        objective,
+        time_limit=time_limit,
+        deterministic_limit=min(START_BOUND_WORK, work),
+        options=options,
+        report=recorder.on_bound,
+    )
+
+
+def _with_bound(best: _Result, bounding: BackgroundBound) -> _Result:
+    """Merge the background bound into `best` (ending its search if `best` is proven already);
+    a bound that reaches the plan's value proves it optimal."""
     if best[0] is Outcome.OPTIMAL:
         bounding.stop()
-    bound = bounding.result()
-    best = (best[0], best[1], best[2], max(best[3], bound))
-    if best[2] is not None and bound >= best[2]:
-        best = (Outcome.OPTIMAL, *best[1:])
-    return best
+    outcome, assignment, value, bound = best
+    bound = max(bound, bounding.result())
+    if value is not None and bound >= value:
+        outcome = Outcome.OPTIMAL
+    return outcome, assignment, value, bound
 
 
 def _first_plan(
@@ -526,6 +546,7 @@ class BackgroundBound:
         self._solver = _solver(options, time_limit, "max_lp")
         self._solver.parameters.max_deterministic_time = max(deterministic_limit, 0.0)
         self._bound = -math.inf
+        self._report = report
         if report is not None:  # each improvement as found, for the progress reports
             self._solver.best_bound_callback = report
         self._thread = threading.Thread(target=self._run, name="lp-bound", daemon=True)
@@ -538,6 +559,9 @@ class BackgroundBound:
             return
         if status != cp_model.MODEL_INVALID:
             self._bound = self._solver.best_objective_bound
+            # the final bound need not have come by the callback
+            if self._report is not None and math.isfinite(self._bound):
+                self._report(self._bound)
 
     def stop(self) -> None:
         """End the search now (the plan was proven optimal otherwise)."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import re
@@ -119,3 +120,22 @@ def test_importing_the_domain_ir_does_not_load_the_solver() -> None:
         [sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == "False False"
+
+
+def test_progress_lines_are_throttled_but_a_moved_gap_is_printed() -> None:
+    from planner.cli import _Progress
+    from planner.solve import Progress
+
+    stream = io.StringIO()
+    printer = _Progress(stream)
+    for seconds, objective, bound in [
+        (0.0, 100.0, 0.0),  # the stage's first plan
+        (0.1, 100.0, 0.0),  # nothing new, too soon
+        (0.2, 100.0, 50.0),  # too soon, but the gap moved from 100 % to 50 %
+        (0.3, 100.0, 50.5),  # too soon, the gap moved half a point
+        (0.9, 100.0, 50.5),  # half a second on
+    ]:
+        printer(Progress(seconds, objective, bound, "makespan"))
+    lines = stream.getvalue().splitlines()
+    assert [line.split("]")[0].strip("[ s") for line in lines] == ["0.00", "0.20", "0.90"]
+    assert lines[1].endswith("bound 50  gap 50.0%")

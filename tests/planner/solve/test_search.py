@@ -14,10 +14,13 @@ from planner.solve.model import build_model
 from planner.solve.objectives import DurationMode, Objective
 from planner.solve.search import (
     Outcome,
+    Progress,
     SolveOptions,
     Start,
+    _bound_beside,
     _first_plan,
     _Recorder,
+    _with_bound,
     complete,
     run_stage,
 )
@@ -136,3 +139,21 @@ def test_a_search_from_a_complete_plan_bounds_it_and_never_returns_worse() -> No
     assert 0 < result.bound <= result.objective
     # the start counts as the first plan, found when the search began
     assert result.incumbents[0].objective == value and result.first_solution_seconds is not None
+
+
+def test_the_bound_computed_beside_a_search_is_reported_as_found_and_can_prove_a_plan() -> None:
+    pm, assignment = _solved(4)
+    objective = pm.objective(Objective.makespan())
+    reports: list[Progress] = []
+    recorder = _Recorder(1, time.perf_counter(), "makespan", reports.append)
+    value = assignment.makespan - pm.origin
+    recorder.given(value)
+    bounding = _bound_beside(
+        pm, objective, time_limit=5.0, work=1.0, options=SolveOptions(), recorder=recorder
+    )
+    # a plan whose value the bound reaches is optimal; one above it stays feasible
+    for claimed, proven in ((0, True), (10**6, False)):
+        best = _with_bound((Outcome.FEASIBLE, assignment, claimed, 0.0), bounding)
+        assert (best[0] is Outcome.OPTIMAL) is proven and best[3] > 0
+    # the progress had the bound as it was found, with the incumbent given
+    assert reports[-1].bound == best[3] and reports[-1].objective == value
