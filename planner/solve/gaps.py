@@ -142,6 +142,11 @@ class TransitionGaps:
         self._gaps: dict[tuple[str, str], IntervalSet] = {}
         self._least: dict[str, dict[str, int]] = {}
 
+    def least_gap_among(self, values: set[str]) -> int:
+        """Return the smallest legal gap between two tokens of `values` (0 if none is legal)."""
+        sets = (self.gaps(u, w) for u in values for w in values)
+        return min((g.minimum for g in sets if not g.empty), default=0)
+
     def _reachable(self, source: str) -> dict[str, IntervalSet]:
         """Return, per value x, the total durations of paths source → … → x (x's included)."""
         cached = self._reach.get(source)

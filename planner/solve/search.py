@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
 from typing import cast
@@ -14,7 +14,7 @@ from ortools.sat.python import cp_model
 
 from planner.domain.plan import Incumbent
 from planner.solve.balance import balanced_choices
-from planner.solve.model import ObjectiveExpression, PlanningModel
+from planner.solve.model import Literal, ObjectiveExpression, PlanningModel
 
 
 @dataclass(frozen=True, slots=True)
@@ -574,6 +574,15 @@ class BackgroundBound:
         return self._bound
 
 
+@dataclass(frozen=True, slots=True)
+class SubsolverRun:
+    """What one subsolver run found (None: nothing within its limits) and the deterministic
+    time it took."""
+
+    assignment: Assignment | None
+    work: float
+
+
 def run_subsolver(
     pm: PlanningModel,
     objective: ObjectiveExpression,
@@ -582,14 +591,24 @@ def run_subsolver(
     time_limit: float,
     deterministic_limit: float,
     options: SolveOptions,
-) -> Assignment | None:
-    """Minimize `objective` with one of CP-SAT's subsolvers alone, from the model's hint; return
-    the best solution found, if any (for refinements such as making a block periodic)."""
+    assumptions: Sequence[Literal] = (),
+    first_solution: bool = False,
+) -> SubsolverRun:
+    """Minimize `objective` with one of CP-SAT's subsolvers alone, from the model's hint, with
+    `assumptions` (literals) held true for this run only; return the best solution found, if
+    any (for refinements such as making a block periodic); with `first_solution`, the first."""
     pm.model.minimize(objective.expr)
     solver = _solver(options, time_limit, subsolver)
     solver.parameters.max_deterministic_time = max(deterministic_limit, 0.0)
+    solver.parameters.stop_after_first_solution = first_solution
     recorder = _Recorder(objective.divisor, time.perf_counter(), subsolver, None)
-    return _solve(pm, solver, recorder)[1]
+    pm.model.clear_assumptions()
+    pm.model.add_assumptions(assumptions)
+    try:
+        assignment = _solve(pm, solver, recorder)[1]
+    finally:
+        pm.model.clear_assumptions()
+    return SubsolverRun(assignment, solver.response_proto.deterministic_time)
 
 
 def run_stage(

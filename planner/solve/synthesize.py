@@ -48,7 +48,7 @@ from planner.solve.tiling import tile
 TILE_SHARE = 0.8
 #: Tiling needs a few seconds for the block: since the tiled plan is checked and completed by the
 #: whole model and is the search's start, a 10 s limit tiles every shift better than the whole
-#: problem searched directly (8-20 pallets: 4-7 % above the bound against 31-44 %; measured
+#: problem searched directly (8-20 pallets: 4-5 % above the bound against 31-44 %; measured
 #: 2026-12-24, docs/benchmarks/plan.md). Before that, a 10 s block was a coin flip (576 or 788
 #: against its optimum 502) and a poor one tiled could be worse than no tiling (3 860 against
 #: 3 327 for 20 pallets).
@@ -302,9 +302,9 @@ def _solve_once(ctx: _Context, expansion: Expansion, objective: ObjectiveSpec, t
         else:
             add_hint(pm, tiled)
             notes.append(
-                f"first plan: the block of {tiling.block_goals} goal(s) planned alone (makespan "
-                f"{tiling.block_makespan}), repeated {tiling.copies} times {tiling.shift} apart "
-                f"(makespan {tiled.makespan - ctx.origin})"
+                f"first plan: the block of {tiling.block_goals} goal(s) planned alone and made "
+                f"periodic (makespan {tiling.block_makespan}), repeated {tiling.copies} times "
+                f"{tiling.shift} apart (makespan {tiled.makespan - ctx.origin})"
             )
     start = None
     if tiled is not None and stages == (Objective(durations=objective.durations),):

@@ -1,0 +1,343 @@
+"""A block's plan made periodic: copies a period apart whose ends interleave, the period lowered
+step by step.
+
+The block's own best plan packs its agents from its first to its last time unit, so its copies
+cannot overlap at all; a longer block whose end interleaves with the next copy's start makes the
+repeated plan shorter (a compiled 20-pallet shift: 503 every 503 gives 2 515, 538 every 477 gives
+2 446).
+
+The block's model gets a period P and, on every unary timeline, the intervals of a copy shifted
+by P in the same no-overlap as the block's own, and the cap that a timeline's tokens fit in one
+period. With P fixed and every alternative fixed too (who does each task, at which position),
+CP-SAT schedules that in a fraction of a second; with every alternative free it rarely finds a
+plan at all (one deterministic unit per period, 476 to 490: plans at a few periods, none at the
+next ones), and with P a variable to minimize it does not leave the block's own plan. So P
+descends in small steps from the block plan's least shift: at each step the alternatives under
+one goal, then under two, are freed (`neighbourhoods`), the others kept as in the last periodic
+plan, which also hints the search; the first neighbourhood with a plan gives the new one,
+polished with every alternative fixed (the least block makespan at that period). A success
+doubles the step, up to `MAX_STEP_SHARE` of the shift; a failure halves it; the descent ends
+below one time unit or when its work is spent. The result is the plan with the least
+makespan + (copies − 1)·P.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from itertools import combinations
+
+import numpy as np
+from ortools.sat.python import cp_model
+
+from planner.domain.model import TimelineRole
+from planner.domain.plan import TokenKind
+from planner.solve.expansion import Expansion
+from planner.solve.gaps import TransitionGaps
+from planner.solve.model import ObjectiveExpression, PlanningModel
+from planner.solve.search import Assignment, SolveOptions, add_hint, run_subsolver
+
+#: CP-SAT deterministic time for one neighbourhood at one period (and for one polish): a
+#: neighbourhood of one or two goals that has a plan yields it within 0.02-0.1 units.
+NEIGHBOURHOOD_WORK = 0.1
+#: The largest step of the period, as a share of the block plan's least shift (4 of 503).
+MAX_STEP_SHARE = 1 / 128
+FIRST_SOLUTION = True
+#: The most goals freed together (pairs: a step of 1 that no single goal's alternatives allow).
+MAX_WIDTH = 2
+
+
+@dataclass(frozen=True, slots=True)
+class PeriodicPlan:
+    """A block plan whose copies, `period` apart, keep every unary timeline's tokens apart."""
+
+    assignment: Assignment
+    period: int
+
+
+def periodic(
+    block: PlanningModel,
+    solution: Assignment,
+    shift: int,
+    copies: int,
+    *,
+    time_limit: float,
+    work: float,
+    options: SolveOptions,
+) -> PeriodicPlan | None:
+    """Return the best periodic plan of the block found within `time_limit` seconds and `work`
+    deterministic units, from its plan `solution` repeated `shift` apart, or None if none
+    improves on that or the model's timelines do not allow it (legal gaps that are not one
+    plain interval, where a no-overlap is not exact)."""
+    begun = time.perf_counter()
+    cyclic = _CyclicModel.build(block)
+    if cyclic is None:
+        return None
+    expansion = block.expansion
+    roots = choice_roots(block)
+    spent = 0.0
+
+    def run(current: Assignment, free: frozenset[int]) -> Assignment | None:
+        nonlocal spent
+        left = time_limit - (time.perf_counter() - begun)
+        result = cyclic.solve(
+            current, free, time_limit=left, work=NEIGHBOURHOOD_WORK, options=options
+        )
+        spent += result[1]
+        return result[0]
+
+    def total(plan: Assignment, period: int) -> int:
+        return plan.makespan - block.origin + (copies - 1) * period
+
+    def spent_all() -> bool:
+        return spent >= work or time.perf_counter() - begun >= time_limit
+
+    best: PeriodicPlan | None = None
+    current, period = solution, shift
+    largest = max(1, math.ceil(MAX_STEP_SHARE * shift))
+    step = max(1, largest // 2)
+    width = 1  # goals freed together: one, then (once one-goal steps of 1 fail) two
+    hoods = [frozenset(group) for group in combinations(roots, width)]
+    while step >= 1 and period - step >= 1 and not spent_all():
+        cyclic.fix_period(period - step)
+        found = None
+        for k, hood in enumerate(hoods):
+            if spent_all():
+                break
+            found = run(current, hood)
+            if found is not None:
+                hoods.insert(0, hoods.pop(k))  # what freed a plan once likely will again
+                found = run(found, frozenset()) or found
+                break
+        if found is None:
+            if step > 1:
+                step //= 2
+            elif width < min(MAX_WIDTH, len(roots)):
+                width += 1
+                hoods = [frozenset(group) for group in combinations(roots, width)]
+            else:
+                break
+            continue
+        # the plan may allow a shorter period than the one it was found at
+        least = least_shift(expansion, found, block.gaps, copies)
+        current, period = found, min(period - step, least)
+        if best is None or total(current, period) < total(best.assignment, best.period):
+            best = PeriodicPlan(current, period)
+        step = min(2 * step, largest)
+    if not spent_all():
+        # the descent minimizes the block's makespan at each period, which for few copies need
+        # not be the least whole: what is left minimizes the whole, period free, from the best
+        start = best if best is not None else PeriodicPlan(solution, shift)
+        left = time_limit - (time.perf_counter() - begun)
+        refined = cyclic.refine(
+            start, copies, shift, time_limit=left, work=work - spent, options=options
+        )
+        if refined is not None:
+            period = least_shift(expansion, refined, block.gaps, copies)
+            if total(refined, period) < total(start.assignment, start.period):
+                best = PeriodicPlan(refined, period)
+    if best is None or total(best.assignment, best.period) >= total(solution, shift):
+        return None
+    return best
+
+
+def choice_roots(block: PlanningModel) -> list[int]:
+    """Return the roots (goals, facts) with alternatives below them, the units the descent
+    frees together."""
+    candidates = block.expansion.candidates
+    return sorted({_root(block, c.index) for c in candidates if len(block.vars[c.index].rules) > 1})
+
+
+def _root(block: PlanningModel, index: int) -> int:
+    candidates = block.expansion.candidates
+    while (parent := candidates[index].parent) is not None:
+        index = parent
+    return index
+
+
+class _CyclicModel:
+    """The block's model with its copy a period later on every unary timeline."""
+
+    def __init__(self, block: PlanningModel, period: cp_model.IntVar) -> None:
+        self.block = block
+        self.period = period
+        self.roots = [_root(block, c.index) for c in block.expansion.candidates]
+        self.objective = ObjectiveExpression(block.makespan - block.origin, 1)
+
+    @classmethod
+    def build(cls, block: PlanningModel) -> _CyclicModel | None:
+        model = block.model
+        timelines: dict[str, list[int]] = {}
+        for c in block.expansion.candidates:
+            if c.role is TimelineRole.PRIMITIVE and c.can_be_fresh and c.kind is not TokenKind.FACT:
+                timelines.setdefault(c.component, []).append(c.index)
+        span = block.horizon - block.origin
+        stretches: dict[str, int] = {}
+        for component, members in timelines.items():
+            table = block.gaps[component]
+            values = {block.expansion.candidates[i].value for i in members}
+            stretch = table.least_gap_among(values)
+            if not all(table.gaps(u, w).is_interval(stretch, span) for u in values for w in values):
+                return None
+            stretches[component] = stretch
+        # fixed per step through its domain: presolve makes each copy's times affine in the
+        # block's, so one model serves every period
+        period = model.new_int_var(1, block.horizon, "period")
+        for component, members in timelines.items():
+            stretch = stretches[component]
+            intervals = []
+            loads = []
+            for i in members:
+                v = block.vars[i]
+                intervals.append(
+                    model.new_optional_interval_var(
+                        v.start, v.duration + stretch, v.end + stretch, v.fresh, f"p{i}"
+                    )
+                )
+                start = model.new_int_var(0, 2 * block.horizon, f"ps{i}")
+                end = model.new_int_var(0, 2 * block.horizon + stretch, f"pe{i}")
+                model.add(start == v.start + period)
+                model.add(end == v.end + period + stretch)
+                intervals.append(
+                    model.new_optional_interval_var(
+                        start, v.duration + stretch, end, v.fresh, f"q{i}"
+                    )
+                )
+                load = model.new_int_var(0, span + stretch, f"pl{i}")
+                model.add(load == v.duration + stretch).only_enforce_if(v.fresh)
+                model.add(load == 0).only_enforce_if(~v.fresh)
+                loads.append(load)
+            model.add_no_overlap(intervals)
+            # the load cap: implied by the no-overlap, but the LP sees it only this way
+            model.add(sum(loads) <= period)
+        # copies two apart never meet: a block ends within two periods
+        model.add(block.makespan - block.origin + max(stretches.values(), default=0) <= 2 * period)
+        return cls(block, period)
+
+    def fix_period(self, period: int) -> None:
+        domain = self.period.proto.domain
+        domain[0], domain[1] = period, period
+
+    def refine(
+        self,
+        start: PeriodicPlan,
+        copies: int,
+        longest: int,
+        *,
+        time_limit: float,
+        work: float,
+        options: SolveOptions,
+    ) -> Assignment | None:
+        """Return the block plan with the least makespan + (copies − 1)·P found from `start`
+        (which hints the search), P free up to `longest`, every alternative free."""
+        domain = self.period.proto.domain
+        domain[0], domain[1] = 1, longest
+        block = self.block
+        add_hint(block, start.assignment)
+        block.model.add_hint(self.period, start.period)
+        whole = block.makespan - block.origin + (copies - 1) * self.period
+        run = run_subsolver(
+            block,
+            ObjectiveExpression(whole, 1),
+            subsolver="default_lp",
+            time_limit=time_limit,
+            deterministic_limit=work,
+            options=options,
+        )
+        return run.assignment
+
+    def solve(
+        self,
+        current: Assignment,
+        free: frozenset[int],
+        *,
+        time_limit: float,
+        work: float,
+        options: SolveOptions,
+    ) -> tuple[Assignment | None, float]:
+        """Return the least block makespan at the fixed period with the alternatives outside
+        the roots `free` as in `current` (which hints the search), and the work it took."""
+        held = []
+        for c, entry in zip(self.block.expansion.candidates, self.block.vars, strict=True):
+            value = current.candidates[c.index]
+            kept = len(entry.rules) > 1 and self.roots[c.index] not in free
+            if kept and value.fresh and value.rule is not None:
+                held.append(entry.rules[value.rule])
+        add_hint(self.block, current)
+        run = run_subsolver(
+            self.block,
+            self.objective,
+            subsolver="default_lp",
+            time_limit=time_limit,
+            deterministic_limit=work,
+            options=options,
+            assumptions=held,
+            first_solution=bool(free) and FIRST_SOLUTION,
+        )
+        return run.assignment, run.work
+
+
+def least_shift(
+    expansion: Expansion,
+    solution: Assignment,
+    gaps: dict[str, TransitionGaps],
+    copies: int,
+) -> int:
+    """Return the least offset between copies of the block's plan that keeps every unary
+    timeline's planned tokens (facts aside) apart with legal gaps between them."""
+    tokens: dict[str, list[tuple[int, int, str]]] = {}
+    for c, value in zip(expansion.candidates, solution.candidates, strict=True):
+        planned = value.active and value.fresh and c.kind is not TokenKind.FACT
+        if planned and c.role is TimelineRole.PRIMITIVE:
+            tokens.setdefault(c.component, []).append((value.start, value.end, c.value))
+    longest = solution.makespan + 1
+
+    def legal(component: str, before: str, after: str, gap: int) -> bool:
+        table = gaps[component]
+        allowed = table.gaps(before, after)
+        if gap > table.span:  # beyond what the block's sets are clipped to: open-ended or not
+            return bool(allowed.intervals) and allowed.intervals[-1][1] >= table.span
+        return allowed.contains(gap)
+
+    def fits(shift: int) -> bool:
+        for component, own in tokens.items():
+            for copy in range(1, copies):
+                offset = copy * shift
+                for s1, e1, v1 in own:
+                    for t2, u2, v2 in own:
+                        s2, e2 = t2 + offset, u2 + offset
+                        if e1 <= s2:
+                            if not legal(component, v1, v2, s2 - e1):
+                                return False
+                        elif e2 <= s1:
+                            if not legal(component, v2, v1, s1 - e2):
+                                return False
+                        else:
+                            return False
+        return True
+
+    # Shifts that make two tokens overlap (or sit closer than the timeline's least legal gap)
+    # form an interval per pair of tokens: skip them all at once, check the rest exactly.
+    blocked: list[tuple[int, int]] = []
+    for component, own in tokens.items():
+        least = gaps[component].least_gap_among({v for _, _, v in own})
+        starts = np.array([t[0] for t in own])
+        ends = np.array([t[1] for t in own])
+        # copy 0's token i, copy 1's token j (shifted by d): apart when j ends before i starts
+        # by `least`, or starts after i ends by `least`
+        lower = (starts[:, None] - ends[None, :] - least + 1).ravel()
+        upper = (ends[:, None] - starts[None, :] + least - 1).ravel()
+        blocked.extend(zip(lower.tolist(), upper.tolist(), strict=True))
+    blocked.sort()
+    shift = 1
+    while shift <= longest:
+        for lo, hi in blocked:
+            if lo <= shift <= hi:
+                shift = hi + 1
+            elif lo > shift:
+                break
+        if fits(shift):
+            return shift
+        shift += 1
+    return longest + 1
