@@ -43,7 +43,6 @@ from planner.solve.search import Assignment, SolveOptions, add_hint, run_subsolv
 NEIGHBOURHOOD_WORK = 0.1
 #: The largest step of the period, as a share of the block plan's least shift (4 of 503).
 MAX_STEP_SHARE = 1 / 128
-FIRST_SOLUTION = True
 #: The most goals freed together (pairs: a step of 1 that no single goal's alternatives allow).
 MAX_WIDTH = 2
 
@@ -54,6 +53,26 @@ class PeriodicPlan:
 
     assignment: Assignment
     period: int
+
+
+class Budget:
+    """Seconds and CP-SAT deterministic units for the periodic step; the units end it first
+    wherever the machine keeps up, which keeps the result the same from run to run."""
+
+    def __init__(self, time_limit: float, work: float) -> None:
+        self.begun = time.perf_counter()
+        self.time_limit = time_limit
+        self.work = work
+        self.spent = 0.0
+
+    def seconds_left(self) -> float:
+        return self.time_limit - (time.perf_counter() - self.begun)
+
+    def work_left(self) -> float:
+        return self.work - self.spent
+
+    def exhausted(self) -> bool:
+        return self.spent >= self.work or self.seconds_left() <= 0
 
 
 def periodic(
@@ -69,41 +88,61 @@ def periodic(
     """Return the best periodic plan of the block found within `time_limit` seconds and `work`
     deterministic units, from its plan `solution` repeated `shift` apart, or None if none
     improves on that or the model's timelines do not allow it (legal gaps that are not one
-    plain interval, where a no-overlap is not exact)."""
-    begun = time.perf_counter()
-    cyclic = _CyclicModel.build(block)
+    plain interval, where a no-overlap is not exact): the descent, then with what is left the
+    refinement (see the module docstring)."""
+    cyclic = CyclicModel.build(block)
     if cyclic is None:
         return None
-    expansion = block.expansion
+    budget = Budget(time_limit, work)
+    given = PeriodicPlan(solution, shift)
+    best = descend(cyclic, given, copies, budget=budget, options=options)
+    if not budget.exhausted():
+        # the descent minimizes the block's makespan at each period, which for few copies need
+        # not be the least whole: what is left minimizes the whole, the period free
+        start = best if best is not None else given
+        refined = refine(cyclic, start, copies, shift, budget=budget, options=options)
+        if refined is not None and cyclic.total(refined, copies) < cyclic.total(start, copies):
+            best = refined
+    if best is None or cyclic.total(best, copies) >= cyclic.total(given, copies):
+        return None
+    return best
+
+
+def descend(
+    cyclic: CyclicModel,
+    given: PeriodicPlan,
+    copies: int,
+    *,
+    budget: Budget,
+    options: SolveOptions,
+) -> PeriodicPlan | None:
+    """Lower the period from `given` step by step, a goal's (then two goals') alternatives
+    freed at a time; return the plan with the least whole found, or None if no step worked."""
+    block = cyclic.block
     roots = choice_roots(block)
-    spent = 0.0
 
     def run(current: Assignment, free: frozenset[int]) -> Assignment | None:
-        nonlocal spent
-        left = time_limit - (time.perf_counter() - begun)
-        result = cyclic.solve(
-            current, free, time_limit=left, work=NEIGHBOURHOOD_WORK, options=options
+        found, spent = cyclic.solve(
+            current,
+            free,
+            time_limit=budget.seconds_left(),
+            work=NEIGHBOURHOOD_WORK,
+            options=options,
         )
-        spent += result[1]
-        return result[0]
-
-    def total(plan: Assignment, period: int) -> int:
-        return plan.makespan - block.origin + (copies - 1) * period
-
-    def spent_all() -> bool:
-        return spent >= work or time.perf_counter() - begun >= time_limit
+        budget.spent += spent
+        return found
 
     best: PeriodicPlan | None = None
-    current, period = solution, shift
-    largest = max(1, math.ceil(MAX_STEP_SHARE * shift))
+    current, period = given.assignment, given.period
+    largest = max(1, math.ceil(MAX_STEP_SHARE * given.period))
     step = max(1, largest // 2)
     width = 1  # goals freed together: one, then (once one-goal steps of 1 fail) two
     hoods = [frozenset(group) for group in combinations(roots, width)]
-    while step >= 1 and period - step >= 1 and not spent_all():
+    while step >= 1 and period - step >= 1 and not budget.exhausted():
         cyclic.fix_period(period - step)
         found = None
         for k, hood in enumerate(hoods):
-            if spent_all():
+            if budget.exhausted():
                 break
             found = run(current, hood)
             if found is not None:
@@ -120,26 +159,40 @@ def periodic(
                 break
             continue
         # the plan may allow a shorter period than the one it was found at
-        least = least_shift(expansion, found, block.gaps, copies)
+        least = least_shift(block.expansion, found, block.gaps, copies)
         current, period = found, min(period - step, least)
-        if best is None or total(current, period) < total(best.assignment, best.period):
-            best = PeriodicPlan(current, period)
+        plan = PeriodicPlan(current, period)
+        if best is None or cyclic.total(plan, copies) < cyclic.total(best, copies):
+            best = plan
         step = min(2 * step, largest)
-    if not spent_all():
-        # the descent minimizes the block's makespan at each period, which for few copies need
-        # not be the least whole: what is left minimizes the whole, period free, from the best
-        start = best if best is not None else PeriodicPlan(solution, shift)
-        left = time_limit - (time.perf_counter() - begun)
-        refined = cyclic.refine(
-            start, copies, shift, time_limit=left, work=work - spent, options=options
-        )
-        if refined is not None:
-            period = least_shift(expansion, refined, block.gaps, copies)
-            if total(refined, period) < total(start.assignment, start.period):
-                best = PeriodicPlan(refined, period)
-    if best is None or total(best.assignment, best.period) >= total(solution, shift):
-        return None
     return best
+
+
+def refine(
+    cyclic: CyclicModel,
+    start: PeriodicPlan,
+    copies: int,
+    longest: int,
+    *,
+    budget: Budget,
+    options: SolveOptions,
+) -> PeriodicPlan | None:
+    """Return the block plan with the least makespan + (copies − 1)·P found from `start` (which
+    hints the search) with what is left of `budget`, P free up to `longest`, every alternative
+    free; None if the search found none."""
+    found, spent = cyclic.minimize_whole(
+        start,
+        copies,
+        longest,
+        time_limit=budget.seconds_left(),
+        work=budget.work_left(),
+        options=options,
+    )
+    budget.spent += spent
+    if found is None:
+        return None
+    block = cyclic.block
+    return PeriodicPlan(found, least_shift(block.expansion, found, block.gaps, copies))
 
 
 def choice_roots(block: PlanningModel) -> list[int]:
@@ -156,7 +209,7 @@ def _root(block: PlanningModel, index: int) -> int:
     return index
 
 
-class _CyclicModel:
+class CyclicModel:
     """The block's model with its copy a period later on every unary timeline."""
 
     def __init__(self, block: PlanningModel, period: cp_model.IntVar) -> None:
@@ -166,7 +219,7 @@ class _CyclicModel:
         self.objective = ObjectiveExpression(block.makespan - block.origin, 1)
 
     @classmethod
-    def build(cls, block: PlanningModel) -> _CyclicModel | None:
+    def build(cls, block: PlanningModel) -> CyclicModel | None:
         model = block.model
         timelines: dict[str, list[int]] = {}
         for c in block.expansion.candidates:
@@ -219,7 +272,11 @@ class _CyclicModel:
         domain = self.period.proto.domain
         domain[0], domain[1] = period, period
 
-    def refine(
+    def total(self, plan: PeriodicPlan, copies: int) -> int:
+        """The whole problem's makespan with `copies` copies of the plan."""
+        return plan.assignment.makespan - self.block.origin + (copies - 1) * plan.period
+
+    def minimize_whole(
         self,
         start: PeriodicPlan,
         copies: int,
@@ -228,9 +285,10 @@ class _CyclicModel:
         time_limit: float,
         work: float,
         options: SolveOptions,
-    ) -> Assignment | None:
+    ) -> tuple[Assignment | None, float]:
         """Return the block plan with the least makespan + (copies − 1)·P found from `start`
-        (which hints the search), P free up to `longest`, every alternative free."""
+        (which hints the search), P free up to `longest`, every alternative free, and the work
+        it took."""
         domain = self.period.proto.domain
         domain[0], domain[1] = 1, longest
         block = self.block
@@ -245,7 +303,7 @@ class _CyclicModel:
             deterministic_limit=work,
             options=options,
         )
-        return run.assignment
+        return run.assignment, run.work
 
     def solve(
         self,
@@ -273,7 +331,7 @@ class _CyclicModel:
             deterministic_limit=work,
             options=options,
             assumptions=held,
-            first_solution=bool(free) and FIRST_SOLUTION,
+            first_solution=bool(free),  # polished afterwards, alternatives held
         )
         return run.assignment, run.work
 

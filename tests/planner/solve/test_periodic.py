@@ -11,7 +11,16 @@ from planner.examples import lus_domain
 from planner.solve.expansion import expand
 from planner.solve.model import PlanningModel, build_model
 from planner.solve.objectives import DurationMode, Objective
-from planner.solve.periodic import choice_roots, least_shift, periodic
+from planner.solve.periodic import (
+    Budget,
+    CyclicModel,
+    PeriodicPlan,
+    choice_roots,
+    descend,
+    least_shift,
+    periodic,
+    refine,
+)
 from planner.solve.search import Assignment, SolveOptions, run_stage
 
 COPIES = 3
@@ -42,8 +51,8 @@ def _block(pallets: int) -> tuple[PlanningModel, Assignment]:
 
 
 def _copies_apart(pm: PlanningModel, plan: Assignment, period: int) -> bool:
-    """Check, without the planner's code, that copies `period` apart never share a unary
-    timeline's time (the legal gaps of this domain's timelines are any gap)."""
+    """Check, without the planner's code, that copies `period` apart never overlap on a unary
+    timeline (the legal gaps between them are `least_shift`'s to check)."""
     spans: dict[str, list[tuple[int, int]]] = {}
     for c, value in zip(pm.expansion.candidates, plan.candidates, strict=True):
         planned = value.active and value.fresh and c.kind is not TokenKind.FACT
@@ -97,3 +106,30 @@ def test_the_alternatives_are_freed_goal_by_goal() -> None:
     roots = choice_roots(pm)
     goals = [c.index for c in pm.expansion.candidates if c.kind is TokenKind.GOAL]
     assert roots == goals  # each pallet's choices (position, who does a shared task) together
+
+
+def test_the_descent_lowers_the_period_with_the_block_plan_a_goal_at_a_time() -> None:
+    pm, block = _block(2)
+    shift = least_shift(pm.expansion, block, pm.gaps, COPIES)
+    cyclic = CyclicModel.build(pm)
+    assert cyclic is not None
+    budget = Budget(30.0, 1.0)
+    plan = descend(
+        cyclic, PeriodicPlan(block, shift), COPIES, budget=budget, options=SolveOptions()
+    )
+    assert plan is not None and plan.period < shift
+    assert _copies_apart(pm, plan.assignment, plan.period)
+    assert 0 < budget.spent <= 1.0 + 0.2  # a run may end a little past its cap
+
+
+def test_the_refinement_never_returns_a_worse_whole_than_its_start() -> None:
+    pm, block = _block(2)
+    shift = least_shift(pm.expansion, block, pm.gaps, COPIES)
+    cyclic = CyclicModel.build(pm)
+    assert cyclic is not None
+    start = PeriodicPlan(block, shift)
+    budget = Budget(30.0, 1.0)
+    plan = refine(cyclic, start, COPIES, shift, budget=budget, options=SolveOptions())
+    assert plan is not None
+    assert cyclic.total(plan, COPIES) <= cyclic.total(start, COPIES)
+    assert _copies_apart(pm, plan.assignment, plan.period)
