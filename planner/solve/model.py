@@ -361,10 +361,12 @@ class _Builder:
         self, point: cp_model.IntVar, window: tuple[int, int], active: Literal
     ) -> None:
         domain = self.model.proto.variables[point.index].domain
-        low, high = domain[0], domain[-1]
+        # not domain[-1]: OR-Tools' proto fields read (and write) negative indices wrongly
+        low, high = domain[0], domain[len(domain) - 1]
         if window[0] > low:
             self.model.add(point >= window[0]).only_enforce_if(active)
-        if window[1] < high:
+        # the horizon holds already (the makespan is at most it and at least every end)
+        if window[1] < min(high, self.horizon):
             self.model.add(point <= window[1]).only_enforce_if(active)
 
     def _fresh_literal(self, c: Candidate, active: Literal) -> Literal:

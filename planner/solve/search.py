@@ -329,6 +329,41 @@ def _sequential(
         proofs[:0] = [(RESTARTS, 2, RESTART_SHARE), ("default_lp", 2, 0.8)]
     if merges > len(pm.vars):
         proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
+    caps: list[cp_model.Constraint] = []  # each phase's, kept for the next: lifted at the end
+    try:
+        best = _phases(
+            pm,
+            objective,
+            options=options,
+            proofs=proofs,
+            best=best,
+            left=left,
+            remaining=remaining,
+            work=work,
+            recorder=recorder,
+            caps=caps,
+        )
+    finally:
+        for cap in caps:
+            _lift(cap)  # the model's next search (a later stage, a Pareto point) starts afresh
+    return best
+
+
+def _phases(
+    pm: PlanningModel,
+    objective: ObjectiveExpression,
+    *,
+    options: SolveOptions,
+    proofs: list[tuple[str | None, int, float]],
+    best: _Result,
+    left: float,
+    remaining: Callable[[], float],
+    work: Callable[[cp_model.CpSolver], float],
+    recorder: _Recorder,
+    caps: list[cp_model.Constraint],
+) -> _Result:
+    """Run the phases after the warm-up, each capped by the best plan so far (the caps stay for
+    the later phases, which then search below it too)."""
     for subsolver, symmetry, fraction in proofs:
         if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
             break
@@ -342,7 +377,8 @@ def _sequential(
                 options=options,
                 recorder=recorder,
             )
-        cap = None if best[2] is None else pm.model.add(objective.expr <= best[2])
+        if best[2] is not None:
+            caps.append(pm.model.add(objective.expr <= best[2]))
         proof = _solver(options, fraction * remaining(), subsolver)
         proof.parameters.max_deterministic_time = fraction * left
         proof.parameters.symmetry_level = symmetry
@@ -350,8 +386,6 @@ def _sequential(
             proof.parameters.interleave_search = True
         result = _solve(pm, proof, recorder)
         left = work(proof)
-        if cap is not None:
-            cap.proto.linear.domain[-1] = 2**62  # lift the cap: later stages start afresh
         if result[0] is Outcome.INFEASIBLE and best[1] is not None:
             result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
         best = _merge(best, result)
@@ -392,7 +426,7 @@ def _from_start(
     solver.parameters.symmetry_level = 2
     solver.parameters.interleave_search = True
     result = _solve(pm, solver, recorder)
-    cap.proto.linear.domain[-1] = 2**62
+    _lift(cap)
     if result[0] is Outcome.INFEASIBLE:  # nothing better than the start exists
         result = (Outcome.OPTIMAL, None, None, float(start.value))
     return _with_bound(_merge(best, result), bounding)
@@ -429,6 +463,15 @@ def _with_bound(best: _Result, bounding: BackgroundBound) -> _Result:
     if value is not None and bound >= value:
         outcome = Outcome.OPTIMAL
     return outcome, assignment, value, bound
+
+
+def _lift(cap: cp_model.Constraint) -> None:
+    """Remove the upper bound of a linear constraint `expr <= v` (a search's cap).
+
+    Not `domain[-1]`: OR-Tools' proto fields ignore a write at a negative index (and read one
+    wrongly), so the cap stayed and held the model's later searches to that value."""
+    domain = cap.proto.linear.domain
+    domain[len(domain) - 1] = 2**62
 
 
 def _first_plan(

@@ -5,6 +5,8 @@ from __future__ import annotations
 import time
 from dataclasses import replace
 
+from ortools.sat.python import cp_model
+
 from planner.domain.plan import PlanStatus
 from planner.examples import assignment_family, lus_domain
 from planner.solve import solve
@@ -19,6 +21,7 @@ from planner.solve.search import (
     Start,
     _bound_beside,
     _first_plan,
+    _lift,
     _Recorder,
     _with_bound,
     complete,
@@ -157,3 +160,16 @@ def test_the_bound_computed_beside_a_search_is_reported_as_found_and_can_prove_a
         assert (best[0] is Outcome.OPTIMAL) is proven and best[3] > 0
     # the progress had the bound as it was found, with the incumbent given
     assert reports[-1].bound == best[3] and reports[-1].objective == value
+
+
+def test_a_lifted_cap_no_longer_bounds_the_objective() -> None:
+    # the phases cap the objective at the best plan so far and lift the cap after; a cap left in
+    # place (OR-Tools ignores a write to a proto field's domain[-1]) held the model's next search
+    # (a tiled block made periodic) to the block's own makespan
+    model = cp_model.CpModel()
+    x = model.new_int_var(0, 100, "x")
+    cap = model.add(x <= 5)
+    _lift(cap)
+    model.maximize(x)
+    solver = cp_model.CpSolver()
+    assert solver.solve(model) == cp_model.OPTIMAL and solver.value(x) == 100

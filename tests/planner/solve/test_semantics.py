@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
-from planner.domain.model import Bounds, RelationKind, TimelineRole, TokenMarker
+from dataclasses import replace
+
+from planner.domain.model import Bounds, Problem, RelationKind, TimelineRole, TokenMarker
 from planner.domain.plan import PlanStatus, TokenKind
+from planner.examples import lus_domain
 from planner.solve import SolveOptions, solve
 from planner.validate import validate_plan
 from tests.planner.builders import (
@@ -144,6 +147,25 @@ def test_goal_windows_and_the_horizon_are_respected() -> None:
         [goal_sv, worker], rules, [goal("g0", goal_sv, "g", start=Bounds(28, 30))], horizon=30
     )
     assert solve(*late, options=FAST).status is PlanStatus.INFEASIBLE
+
+
+def test_a_deadline_on_a_goal_whose_end_is_shared_with_its_last_task_is_kept() -> None:
+    # a goal's end is its last task's end (one solver variable for both, planner.solve.aliases):
+    # the goal's own window must still bind it; it was ignored (OR-Tools reads a proto field's
+    # domain[-1] wrongly), the solver then returned a plan ending after the deadline and the
+    # plan's assembly failed on it
+    domain, problem = lus_domain(2)
+    first_end = 31  # the earliest either pallet can be finished (place, unmount, mount, finish)
+
+    def with_deadline(deadline: int) -> Problem:
+        g0 = replace(problem.goals[0], end=Bounds(0, deadline))
+        return replace(problem, tokens=tuple(g0 if t.id == g0.id else t for t in problem.tokens))
+
+    met = with_deadline(first_end)
+    plan = solve(domain, met, options=FAST)
+    assert plan.status.has_plan and validate_plan(domain, met, plan).valid
+    assert plan.token("g0").scheduled_end <= first_end
+    assert solve(domain, with_deadline(first_end - 1), options=FAST).status is PlanStatus.INFEASIBLE
 
 
 def test_alternatives_pick_exactly_one_rule() -> None:
