@@ -105,6 +105,18 @@ def test_the_pareto_front_is_non_dominated_and_proven(lus: tuple) -> None:
     assert '"kind": "pareto_front"' in front.to_json(timings=False)
 
 
+def test_a_front_whose_fastest_plan_needs_a_search_reaches_the_safest_plan() -> None:
+    # three pallets: the first point's makespan search runs capped phases; those caps, left on
+    # the model (OR-Tools ignored the write that lifted them), held every later point to the
+    # first makespan, and the front stopped after 4 of its 6 points (at risk 0.6)
+    domain, problem = lus_domain(3)
+    front = solve_pareto(domain, problem, options=SolveOptions(time_limit=30))
+    points = [(p.makespan, p.risk) for p in front.points]
+    assert points[-1][1] == 0 and len(points) >= 6
+    for (m1, r1), (m2, r2) in itertools.pairwise(points):
+        assert m1 < m2 and r1 > r2
+
+
 def test_objective_options_are_checked() -> None:
     with pytest.raises(PlannerError, match="weight must be > 0"):
         Objective.weighted(makespan=-1)
