@@ -13,12 +13,14 @@ CP-SAT schedules that in a fraction of a second; with every alternative free it 
 plan at all (one deterministic unit per period, 476 to 490: plans at a few periods, none at the
 next ones), and with P a variable to minimize it does not leave the block's own plan. So P
 descends in small steps from the block plan's least shift: at each step the alternatives under
-one goal, then under two, are freed (`neighbourhoods`), the others kept as in the last periodic
+one goal, then under two, are freed (`choice_roots`), the others held as in the last periodic
 plan, which also hints the search; the first neighbourhood with a plan gives the new one,
-polished with every alternative fixed (the least block makespan at that period). A success
+polished with every alternative held (the least block makespan at that period). A success
 doubles the step, up to `MAX_STEP_SHARE` of the shift; a failure halves it; the descent ends
-below one time unit or when its work is spent. The result is the plan with the least
-makespan + (copies − 1)·P.
+below one time unit or when its work is spent (`descend`). What work is left then minimizes
+makespan + (copies − 1)·P with P and every alternative free, from the best plan (`refine`):
+for few copies the least block at each period need not give the least whole. The result is
+the plan with the least makespan + (copies − 1)·P.
 """
 
 from __future__ import annotations
