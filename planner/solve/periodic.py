@@ -38,7 +38,13 @@ from planner.domain.plan import TokenKind
 from planner.solve.expansion import Expansion
 from planner.solve.gaps import TransitionGaps
 from planner.solve.model import ObjectiveExpression, PlanningModel
-from planner.solve.search import Assignment, SolveOptions, add_hint, run_subsolver
+from planner.solve.search import (
+    Assignment,
+    SolveOptions,
+    SubsolverRun,
+    add_hint,
+    run_subsolver,
+)
 
 #: CP-SAT deterministic time for one neighbourhood at one period (and for one polish): a
 #: neighbourhood of one or two goals that has a plan yields it within 0.02-0.1 units.
@@ -124,15 +130,15 @@ def descend(
     roots = choice_roots(block)
 
     def run(current: Assignment, free: frozenset[int]) -> Assignment | None:
-        found, spent = cyclic.solve(
+        run = cyclic.solve(
             current,
             free,
             time_limit=budget.seconds_left(),
             work=NEIGHBOURHOOD_WORK,
             options=options,
         )
-        budget.spent += spent
-        return found
+        budget.spent += run.work
+        return run.assignment
 
     best: PeriodicPlan | None = None
     current, period = given.assignment, given.period
@@ -182,7 +188,7 @@ def refine(
     """Return the block plan with the least makespan + (copies − 1)·P found from `start` (which
     hints the search) with what is left of `budget`, P free up to `longest`, every alternative
     free; None if the search found none."""
-    found, spent = cyclic.minimize_whole(
+    run = cyclic.minimize_whole(
         start,
         copies,
         longest,
@@ -190,25 +196,27 @@ def refine(
         work=budget.work_left(),
         options=options,
     )
-    budget.spent += spent
-    if found is None:
+    budget.spent += run.work
+    if run.assignment is None:
         return None
     block = cyclic.block
-    return PeriodicPlan(found, least_shift(block.expansion, found, block.gaps, copies))
+    shift = least_shift(block.expansion, run.assignment, block.gaps, copies)
+    return PeriodicPlan(run.assignment, shift)
 
 
 def choice_roots(block: PlanningModel) -> list[int]:
     """Return the roots (goals, facts) with alternatives below them, the units the descent
     frees together."""
-    candidates = block.expansion.candidates
-    return sorted({_root(block, c.index) for c in candidates if len(block.vars[c.index].rules) > 1})
+    roots = _roots(block)
+    return sorted({roots[i] for i, entry in enumerate(block.vars) if len(entry.rules) > 1})
 
 
-def _root(block: PlanningModel, index: int) -> int:
-    candidates = block.expansion.candidates
-    while (parent := candidates[index].parent) is not None:
-        index = parent
-    return index
+def _roots(block: PlanningModel) -> list[int]:
+    """Return each candidate's root (parents come before their children in the expansion)."""
+    roots: list[int] = []
+    for c in block.expansion.candidates:
+        roots.append(c.index if c.parent is None else roots[c.parent])
+    return roots
 
 
 class CyclicModel:
@@ -217,7 +225,7 @@ class CyclicModel:
     def __init__(self, block: PlanningModel, period: cp_model.IntVar) -> None:
         self.block = block
         self.period = period
-        self.roots = [_root(block, c.index) for c in block.expansion.candidates]
+        self.roots = _roots(block)
         self.objective = ObjectiveExpression(block.makespan - block.origin, 1)
 
     @classmethod
@@ -287,7 +295,7 @@ class CyclicModel:
         time_limit: float,
         work: float,
         options: SolveOptions,
-    ) -> tuple[Assignment | None, float]:
+    ) -> SubsolverRun:
         """Return the block plan with the least makespan + (copies − 1)·P found from `start`
         (which hints the search), P free up to `longest`, every alternative free, and the work
         it took."""
@@ -297,7 +305,7 @@ class CyclicModel:
         add_hint(block, start.assignment)
         block.model.add_hint(self.period, start.period)
         whole = block.makespan - block.origin + (copies - 1) * self.period
-        run = run_subsolver(
+        return run_subsolver(
             block,
             ObjectiveExpression(whole, 1),
             subsolver="default_lp",
@@ -305,7 +313,6 @@ class CyclicModel:
             deterministic_limit=work,
             options=options,
         )
-        return run.assignment, run.work
 
     def solve(
         self,
@@ -315,7 +322,7 @@ class CyclicModel:
         time_limit: float,
         work: float,
         options: SolveOptions,
-    ) -> tuple[Assignment | None, float]:
+    ) -> SubsolverRun:
         """Return the least block makespan at the fixed period with the alternatives outside
         the roots `free` as in `current` (which hints the search), and the work it took."""
         held = []
@@ -325,7 +332,7 @@ class CyclicModel:
             if kept and value.fresh and value.rule is not None:
                 held.append(entry.rules[value.rule])
         add_hint(self.block, current)
-        run = run_subsolver(
+        return run_subsolver(
             self.block,
             self.objective,
             subsolver="default_lp",
@@ -335,7 +342,6 @@ class CyclicModel:
             assumptions=held,
             first_solution=bool(free),  # polished afterwards, alternatives held
         )
-        return run.assignment, run.work
 
 
 def least_shift(

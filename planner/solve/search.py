@@ -329,70 +329,44 @@ def _sequential(
         proofs[:0] = [(RESTARTS, 2, RESTART_SHARE), ("default_lp", 2, 0.8)]
     if merges > len(pm.vars):
         proofs = [(None, 2, 0.5), ("objective_lb_search", 4, 1.0)]
-    caps: list[cp_model.Constraint] = []  # each phase's, kept for the next: lifted at the end
+    # each phase is capped by the best plan so far; the caps stay for the later phases, which
+    # then search below it too, and are lifted when the stage ends
+    caps: list[cp_model.Constraint] = []
     try:
-        best = _phases(
-            pm,
-            objective,
-            options=options,
-            proofs=proofs,
-            best=best,
-            left=left,
-            remaining=remaining,
-            work=work,
-            recorder=recorder,
-            caps=caps,
-        )
+        for subsolver, symmetry, fraction in proofs:
+            if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
+                break
+            bounding = None
+            if (
+                subsolver == RESTARTS
+            ):  # their own bound stays far below: the LP's, on the other core
+                bounding = _bound_beside(
+                    pm,
+                    objective,
+                    time_limit=fraction * remaining(),
+                    work=fraction * left,
+                    options=options,
+                    recorder=recorder,
+                )
+            if best[2] is not None:
+                caps.append(pm.model.add(objective.expr <= best[2]))
+            proof = _solver(options, fraction * remaining(), subsolver)
+            proof.parameters.max_deterministic_time = fraction * left
+            proof.parameters.symmetry_level = symmetry
+            if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
+                proof.parameters.interleave_search = True
+            result = _solve(pm, proof, recorder)
+            left = work(proof)
+            if result[0] is Outcome.INFEASIBLE and best[1] is not None:
+                result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
+            best = _merge(best, result)
+            if bounding is not None:
+                best = _with_bound(best, bounding)
+            if best[2] is not None and best[3] >= best[2]:
+                best = (Outcome.OPTIMAL, *best[1:])
     finally:
         for cap in caps:
             _lift(cap)  # the model's next search (a later stage, a Pareto point) starts afresh
-    return best
-
-
-def _phases(
-    pm: PlanningModel,
-    objective: ObjectiveExpression,
-    *,
-    options: SolveOptions,
-    proofs: list[tuple[str | None, int, float]],
-    best: _Result,
-    left: float,
-    remaining: Callable[[], float],
-    work: Callable[[cp_model.CpSolver], float],
-    recorder: _Recorder,
-    caps: list[cp_model.Constraint],
-) -> _Result:
-    """Run the phases after the warm-up, each capped by the best plan so far (the caps stay for
-    the later phases, which then search below it too)."""
-    for subsolver, symmetry, fraction in proofs:
-        if best[0] in (Outcome.OPTIMAL, Outcome.INFEASIBLE) or remaining() <= 0.01 or left <= 0:
-            break
-        bounding = None
-        if subsolver == RESTARTS:  # their own bound stays far below: the LP's, on the other core
-            bounding = _bound_beside(
-                pm,
-                objective,
-                time_limit=fraction * remaining(),
-                work=fraction * left,
-                options=options,
-                recorder=recorder,
-            )
-        if best[2] is not None:
-            caps.append(pm.model.add(objective.expr <= best[2]))
-        proof = _solver(options, fraction * remaining(), subsolver)
-        proof.parameters.max_deterministic_time = fraction * left
-        proof.parameters.symmetry_level = symmetry
-        if subsolver is None:  # CP-SAT's portfolio (LP, no-LP, LNS…) interleaved in one thread
-            proof.parameters.interleave_search = True
-        result = _solve(pm, proof, recorder)
-        left = work(proof)
-        if result[0] is Outcome.INFEASIBLE and best[1] is not None:
-            result = (Outcome.OPTIMAL, None, None, float(best[2] or 0))  # best is optimal
-        best = _merge(best, result)
-        if bounding is not None:
-            best = _with_bound(best, bounding)
-        if best[2] is not None and best[3] >= best[2]:
-            best = (Outcome.OPTIMAL, *best[1:])
     return best
 
 

@@ -31,7 +31,8 @@ BLOCK_SHARE = 0.3
 #: The block's least deterministic work, up to `BLOCK_MAX_SHARE` of the tiling's: a compiled
 #: 4-pallet block reaches its optimum (502) with about 1 unit and is 10-12 % longer with the 0.4
 #: units 30 % of a 10 s limit gives, and the periodic step does worse from a poorer block in
-#: the time left (a 20-pallet shift at 10 s: 2 447 with 1 unit, 2 508 with 0.5).
+#: the time left (a 20-pallet shift at 10 s: 2 447–2 449 with 1 unit, 2 508 with 0.5; scratch
+#: runs, 2026-12-24).
 BLOCK_MIN_WORK = 1.0
 BLOCK_MAX_SHARE = 0.7
 
